@@ -1,0 +1,3 @@
+fn main() {
+    eprintln!("not yet: the FMU packager is being written");
+}

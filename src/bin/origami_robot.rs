@@ -1,0 +1,3 @@
+fn main() {
+    eprintln!("not yet: the scenario runner is being written");
+}

@@ -1,0 +1,25 @@
+//! The pure physics of the origami-wheel robot (Fonseca & Savi 2020): no FMI types here.
+mod error;
+mod kinematics;
+// mod lagrange8; (being written)
+mod math;
+mod origami;
+mod params;
+mod robot;
+mod sma;
+mod wheel;
+
+pub use self::error::ModelError;
+pub use self::kinematics::{roll_geometry, RollGeometry};
+
+pub use self::math::{Real, Scalar};
+pub use self::origami::{CellGeometry, CellShape};
+pub use self::params::{
+    BiasSpringParams, ChassisParams, DriveMode, OrigamiCellParams, RobotParams, SmaSpringParams,
+    WheelParams,
+};
+pub use self::robot::{
+    idx, Derived, Inputs, Outputs, PotentialParts, PowerBalance, Robot, StateVec, NX,
+};
+pub use self::sma::{BiasSpring, SmaSpring};
+pub use self::wheel::{WheelInertia, WheelShape};

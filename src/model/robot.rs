@@ -1,0 +1,604 @@
+//! The 4-DOF robot: state, inputs, equations of motion in quasi-velocities, energies.
+//!
+//! Generalized coordinates (x, y, Phi, R_A, R_B) with quasi-velocities
+//! nu = (v, Phi_dot, R_A_dot, R_B_dot): v is the forward speed of H, so
+//! x_dot = v cos(Phi), y_dot = v sin(Phi) (Eq. 21 holds by construction), and the wheel spin
+//! rates follow from Eqs. 15-16: phi_A_dot = (v - w Phi_dot)/R_A, phi_B_dot = (v + w Phi_dot)/R_B.
+//! The roll theta is algebraic (Eq. 19 integrated). The equations of motion are Maggi's form
+//! of Lagrange's equations with the nonholonomic constraints (docs/MODEL.md §6):
+//!   M(r) nu_dot + Mdot nu - dT/dr + B(nu) = Q,
+//! where T = nu' M(r) nu / 2 is the constrained kinetic energy (Eqs. 24-25, corrected),
+//! B collects the Lie-bracket terms of the constraint distribution (workless), and Q the
+//! generalized forces (torques, rolling resistance, soil forces, damping, potential, Eq. 26).
+use super::error::ModelError;
+use super::kinematics::{roll_geometry, RollGeometry};
+use super::math::{c, Real, Scalar};
+use super::origami::CellGeometry;
+use super::params::{DriveMode, RobotParams};
+use super::sma::{BiasSpring, SmaSpring};
+use super::wheel::{Wheel, WheelInertia, WheelShape};
+use num_dual::{Dual, DualNum};
+
+/// Number of continuous states.
+pub const NX: usize = 9;
+
+/// Indices into the state vector.
+pub mod idx {
+    /// Position of H (midpoint of the two wheel contacts) [m].
+    pub const X: usize = 0;
+    pub const Y: usize = 1;
+    /// Yaw Phi [rad].
+    pub const PHI: usize = 2;
+    /// Wheel radii [m].
+    pub const R_A: usize = 3;
+    pub const R_B: usize = 4;
+    /// Forward speed of H [m/s].
+    pub const V: usize = 5;
+    /// Yaw rate [rad/s].
+    pub const PHI_DOT: usize = 6;
+    /// Radius rates [m/s].
+    pub const R_A_DOT: usize = 7;
+    pub const R_B_DOT: usize = 8;
+}
+
+/// The continuous state (x, y, Phi, R_A, R_B, v, Phi_dot, R_A_dot, R_B_dot).
+pub type StateVec<S> = [S; NX];
+
+/// Inputs of the model (SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs<S> {
+    /// SMA temperatures of wheels A (left) and B (right) [K].
+    pub t_a: S,
+    pub t_b: S,
+    /// Motor torques on the wheels (torque mode) [N.m].
+    pub tau_a: S,
+    pub tau_b: S,
+    /// Soil forces on the radius coordinates [N] (positive opens the wheel).
+    pub f_a: S,
+    pub f_b: S,
+    /// Forward-speed setpoint (speed mode) [m/s].
+    pub v_ref: S,
+}
+
+impl Default for Inputs<Real> {
+    fn default() -> Self {
+        Inputs {
+            t_a: 288.0,
+            t_b: 288.0,
+            tau_a: 0.0,
+            tau_b: 0.0,
+            f_a: 0.0,
+            f_b: 0.0,
+            v_ref: 2.0,
+        }
+    }
+}
+
+impl Inputs<Real> {
+    /// Reject NaN and infinities, naming the variable.
+    pub fn check(&self) -> Result<(), ModelError> {
+        let named = [
+            ("T_A", self.t_a),
+            ("T_B", self.t_b),
+            ("tau_A", self.tau_a),
+            ("tau_B", self.tau_b),
+            ("F_A", self.f_a),
+            ("F_B", self.f_b),
+            ("v_ref", self.v_ref),
+        ];
+        for (name, value) in named {
+            if !value.is_finite() {
+                return Err(ModelError::NonFinite { name, value });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Quantities computed along with the derivatives.
+#[derive(Debug, Clone, Copy)]
+pub struct Derived<S> {
+    /// Torques actually applied (inputs in torque mode, the servo's in speed mode) [N.m].
+    pub tau_a: S,
+    pub tau_b: S,
+    /// Wheel spin rates relative to the chassis [rad/s].
+    pub omega_a: S,
+    pub omega_b: S,
+    pub roll: RollGeometry<S>,
+}
+
+/// Potential energy split by part [J].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PotentialParts {
+    pub sma_a: Real,
+    pub sma_b: Real,
+    pub bias_a: Real,
+    pub bias_b: Real,
+    pub gravity: Real,
+}
+
+impl PotentialParts {
+    pub fn total(&self) -> Real {
+        self.sma_a + self.sma_b + self.bias_a + self.bias_b + self.gravity
+    }
+}
+
+/// The terms of the power balance dE/dt = P_motor + P_soil + P_thermal - P_diss [W].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PowerBalance {
+    /// sum tau_i phi_i_dot.
+    pub motor: Real,
+    /// sum F_i R_i_dot.
+    pub soil: Real,
+    /// xi_w sum phi_i_dot^2 + xi sum R_i_dot^2 (>= 0).
+    pub dissipated: Real,
+    /// sum dE_SMA/dT_i T_i_dot (needs the temperature rates).
+    pub thermal: Real,
+}
+
+/// Outputs a user plots.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Outputs {
+    pub theta: Real,
+    pub omega_a: Real,
+    pub omega_b: Real,
+    pub tau_a: Real,
+    pub tau_b: Real,
+    pub e_kin: Real,
+    pub e_pot: Real,
+    pub potential: PotentialParts,
+    /// World positions of the wheel contacts on the floor [m].
+    pub contact_a: [Real; 2],
+    pub contact_b: [Real; 2],
+    /// World position of the axle midpoint G [m].
+    pub g: [Real; 3],
+    /// Half-track w [m].
+    pub half_track: Real,
+    /// SMA lengths L1 and bias-spring half-lengths L2 [m].
+    pub l1_a: Real,
+    pub l1_b: Real,
+    pub l2_a: Real,
+    pub l2_b: Real,
+    /// Input power of the motors and the soil, dissipated power [W].
+    pub p_motor: Real,
+    pub p_soil: Real,
+    pub p_diss: Real,
+}
+
+/// Reduced mass matrix (two 2x2 blocks) and the geometric terms evaluated with it.
+#[derive(Debug, Clone, Copy)]
+struct Blocks<E> {
+    /// (v, Phi_dot) block m11, m12, m22.
+    m: [E; 3],
+    /// (R_A_dot, R_B_dot) block n11, n12, n22.
+    n: [E; 3],
+    sigma: E,
+    /// S_Omega components along phi_A and phi_B: -w/R_A and +w/R_B.
+    g_a: E,
+    g_b: E,
+    h: E,
+}
+
+/// The robot model with everything that depends only on parameters precomputed.
+#[derive(Debug, Clone, Copy)]
+pub struct Robot {
+    p: RobotParams,
+    wheel: Wheel,
+    m_t: Real,
+    /// Chassis principal moments about x2, y2 (axle), z2 [kg.m^2].
+    j: [Real; 3],
+}
+
+impl Robot {
+    /// Build the model; fails on invalid parameters or an inconsistent cell.
+    pub fn new(p: RobotParams) -> Result<Robot, ModelError> {
+        p.validate()?;
+        let cell = CellGeometry::new(p.cell)?;
+        let wheel = Wheel::new(
+            cell,
+            SmaSpring::new(&p.sma),
+            BiasSpring::new(&p.bias),
+            p.sma.count,
+            p.sma.l1_0,
+            &p.wheel,
+        );
+        let ch = &p.chassis;
+        let m12 = ch.m_g / 12.0;
+        let j = [
+            m12 * (ch.ly * ch.ly + ch.lz * ch.lz),
+            m12 * (ch.lx * ch.lx + ch.lz * ch.lz),
+            m12 * (ch.lx * ch.lx + ch.ly * ch.ly),
+        ];
+        Ok(Robot {
+            p,
+            wheel,
+            m_t: p.m_t(),
+            j,
+        })
+    }
+
+    pub fn params(&self) -> &RobotParams {
+        &self.p
+    }
+
+    pub fn wheel(&self) -> &Wheel {
+        &self.wheel
+    }
+
+    pub fn cell(&self) -> &CellGeometry {
+        &self.wheel.cell
+    }
+
+    /// Chassis principal moments of inertia J1, J2, J3 [kg.m^2] (uniform box).
+    pub fn chassis_inertia(&self) -> [Real; 3] {
+        self.j
+    }
+
+    /// Total mass [kg].
+    pub fn m_t(&self) -> Real {
+        self.m_t
+    }
+
+    /// Reduced mass matrix and geometry, generic so that it can be differentiated in R.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn blocks<E: Scalar>(&self, r_a: E, r_b: E, ia: &WheelInertia<E>, ib: &WheelInertia<E>) -> Blocks<E> {
+        let d = self.p.chassis.d;
+        let m_t = self.m_t;
+        let m_w = self.p.wheel.m_w;
+        let [j1, j2, j3] = self.j;
+        let rg = roll_geometry(r_a, r_b, d);
+        let (s, co) = (rg.sin_theta, rg.cos_theta);
+        let (s2, c2) = (s * s, co * co);
+        let inv_a = r_a.recip();
+        let inv_b = r_b.recip();
+        let g_a = -rg.w * inv_a;
+        let g_b = rg.w * inv_b;
+        // phi_i_dot - Phi_dot sin(theta) = a_i v + b_i Phi_dot (axial spin of wheel i, Eq. 11).
+        let b_a = g_a - s;
+        let b_b = g_b - s;
+        let m11 = ia.i2 * inv_a * inv_a + ib.i2 * inv_b * inv_b + m_t;
+        let m12 = ia.i2 * inv_a * b_a + ib.i2 * inv_b * b_b - rg.sigma * m_t;
+        let m22 = rg.sigma * rg.sigma * m_t
+            + c2 * (ia.i1 + ib.i1 + (2.0 * m_w * d * d + j3))
+            + s2 * j2
+            + ia.i2 * b_a * b_a
+            + ib.i2 * b_b * b_b;
+        let rbar = (r_a + r_b) * 0.5;
+        let k_roll = rbar * rbar * m_t + ia.i1 + ib.i1 + (2.0 * m_w * d * d + j1);
+        let n11 = k_roll * rg.theta_a * rg.theta_a + ia.mu + 0.25 * m_t;
+        let n12 = k_roll * rg.theta_a * rg.theta_b + 0.25 * m_t;
+        let n22 = k_roll * rg.theta_b * rg.theta_b + ib.mu + 0.25 * m_t;
+        Blocks {
+            m: [m11, m12, m22],
+            n: [n11, n12, n22],
+            sigma: rg.sigma,
+            g_a,
+            g_b,
+            h: rg.h,
+        }
+    }
+
+    /// Check states and inputs; returns the radii's domain errors as `OutOfDomain`.
+    pub fn check(&self, x: &StateVec<Real>, u: &Inputs<Real>) -> Result<(), ModelError> {
+        const NAMES: [&str; NX] = [
+            "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+        ];
+        for (name, value) in NAMES.iter().zip(x.iter()) {
+            if !value.is_finite() {
+                return Err(ModelError::NonFinite { name, value: *value });
+            }
+        }
+        u.check()?;
+        self.wheel.cell.check("R_A", x[idx::R_A])?;
+        self.wheel.cell.check("R_B", x[idx::R_B])?;
+        Ok(())
+    }
+
+    /// Time derivatives of the state. Generic over the scalar type so that dual numbers give
+    /// exact directional derivatives. The caller must have run [`Robot::check`] on the real
+    /// parts (the FMI layer does; [`Robot::derivatives`] does it for f64).
+    pub fn derivatives_unchecked<S: Scalar>(
+        &self,
+        x: &StateVec<S>,
+        u: &Inputs<S>,
+        dx: &mut StateVec<S>,
+    ) -> Derived<S> {
+        let p = &self.p;
+        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
+        let nu = [x[idx::V], x[idx::PHI_DOT], x[idx::R_A_DOT], x[idx::R_B_DOT]];
+        let wa = self.wheel.shape(r_a, u.t_a);
+        let wb = self.wheel.shape(r_b, u.t_b);
+
+        // Reduced mass matrix and its partial derivatives in R_A and R_B (forward duals).
+        let lift = |w: &WheelShape<S>, seed: bool| -> WheelInertia<Dual<S, Real>> {
+            let i = &w.inertia;
+            let e = |v: S, dv: S| Dual::new(v, if seed { dv } else { S::zero() });
+            WheelInertia {
+                i1: e(i.i1, i.i1_r),
+                i1_r: Dual::from_re(i.i1_r),
+                i2: e(i.i2, i.i2_r),
+                i2_r: Dual::from_re(i.i2_r),
+                mu: e(i.mu, i.mu_r),
+                mu_r: Dual::from_re(i.mu_r),
+            }
+        };
+        let ba = self.blocks(
+            Dual::new(r_a, S::one()),
+            Dual::from_re(r_b),
+            &lift(&wa, true),
+            &lift(&wb, false),
+        );
+        let bb = self.blocks(
+            Dual::from_re(r_a),
+            Dual::new(r_b, S::one()),
+            &lift(&wa, false),
+            &lift(&wb, true),
+        );
+        let re3 = |a: &[Dual<S, Real>; 3]| [a[0].re, a[1].re, a[2].re];
+        let da3 = |a: &[Dual<S, Real>; 3]| [a[0].eps, a[1].eps, a[2].eps];
+        let (m, n) = (re3(&ba.m), re3(&ba.n));
+        let (m_a, n_a, m_b, n_b) = (da3(&ba.m), da3(&ba.n), da3(&bb.m), da3(&bb.n));
+        let (g_a, g_b) = (ba.g_a.re, ba.g_b.re);
+        let (v, om, rad, rbd) = (nu[0], nu[1], nu[2], nu[3]);
+        let s = roll_geometry(r_a, r_b, p.chassis.d).sin_theta;
+
+        // Spin rates (Eqs. 15-16) and the momenta conjugate to the constrained directions.
+        let inv_a = r_a.recip();
+        let inv_b = r_b.recip();
+        let omega_a = v * inv_a + g_a * om;
+        let omega_b = v * inv_b + g_b * om;
+        let p_phi_a = wa.inertia.i2 * (omega_a - om * s);
+        let p_phi_b = wb.inertia.i2 * (omega_b - om * s);
+        let p_lat = (ba.sigma.eps * rad + bb.sigma.eps * rbd) * self.m_t;
+        let big_g_a = p_phi_a * ba.g_a.eps + p_phi_b * ba.g_b.eps;
+        let big_g_b = p_phi_a * bb.g_a.eps + p_phi_b * bb.g_b.eps;
+
+        // Mdot nu - dT/dr (block by block).
+        let mv = |mm: [S; 3], a: S, b: S| [mm[0] * a + mm[1] * b, mm[1] * a + mm[2] * b];
+        let quad = |mm: [S; 3], a: S, b: S| (mm[0] * a * a + mm[1] * a * b * 2.0 + mm[2] * b * b) * 0.5;
+        let mdot = [m_a[0] * rad + m_b[0] * rbd, m_a[1] * rad + m_b[1] * rbd, m_a[2] * rad + m_b[2] * rbd];
+        let ndot = [n_a[0] * rad + n_b[0] * rbd, n_a[1] * rad + n_b[1] * rbd, n_a[2] * rad + n_b[2] * rbd];
+        let cv = mv(mdot, v, om);
+        let cr = mv(ndot, rad, rbd);
+        let dt_dra = quad(m_a, v, om) + quad(n_a, rad, rbd);
+        let dt_drb = quad(m_b, v, om) + quad(n_b, rad, rbd);
+
+        // Lie-bracket (nonholonomic) terms; sum_k nu_k B_k = 0.
+        let br_v = -(p_lat * om) + p_phi_a * inv_a * inv_a * rad + p_phi_b * inv_b * inv_b * rbd;
+        let br_om = p_lat * v - big_g_a * rad - big_g_b * rbd;
+        let br_a = -(p_phi_a * inv_a * inv_a * v) + big_g_a * om;
+        let br_b = -(p_phi_b * inv_b * inv_b * v) + big_g_b * om;
+
+        // Generalized forces without the motor torques.
+        let xi_w = p.xi_w;
+        let q_v0 = -(omega_a * inv_a + omega_b * inv_b) * xi_w;
+        let q_om0 = -(omega_a * g_a + omega_b * g_b) * xi_w;
+        let m_t_g = self.m_t * p.g;
+        let q_a = u.f_a - rad * p.xi - wa.force_r - ba.h.eps * m_t_g;
+        let q_b = u.f_b - rbd * p.xi - wb.force_r - bb.h.eps * m_t_g;
+
+        let rhs_v0 = q_v0 - cv[0] - br_v;
+        let rhs_om0 = q_om0 - cv[1] - br_om;
+        let rhs_a = q_a - cr[0] + dt_dra - br_a;
+        let rhs_b = q_b - cr[1] + dt_drb - br_b;
+
+        let solve = |mm: [S; 3], a: S, b: S| {
+            let det = mm[0] * mm[2] - mm[1] * mm[1];
+            [(mm[2] * a - mm[1] * b) / det, (mm[0] * b - mm[1] * a) / det]
+        };
+        // Motor torques: inputs, or the speed servo's common torque (docs/MODEL.md §7).
+        let (tau_a, tau_b, acc) = match p.drive_mode {
+            DriveMode::Torque => {
+                let acc = solve(
+                    m,
+                    rhs_v0 + u.tau_a * inv_a + u.tau_b * inv_b,
+                    rhs_om0 + u.tau_a * g_a + u.tau_b * g_b,
+                );
+                (u.tau_a, u.tau_b, acc)
+            }
+            DriveMode::Speed => {
+                let y0 = solve(m, rhs_v0, rhs_om0);
+                let y1 = solve(m, inv_a + inv_b, g_a + g_b);
+                let target = (u.v_ref - v) * (1.0 / p.t_v);
+                let tau = (target - y0[0]) / y1[0];
+                (tau, tau, [y0[0] + y1[0] * tau, y0[1] + y1[1] * tau])
+            }
+        };
+        let rdd = solve(n, rhs_a, rhs_b);
+
+        let (sphi, cphi) = x[idx::PHI].sin_cos();
+        dx[idx::X] = v * cphi;
+        dx[idx::Y] = v * sphi;
+        dx[idx::PHI] = om;
+        dx[idx::R_A] = rad;
+        dx[idx::R_B] = rbd;
+        dx[idx::V] = acc[0];
+        dx[idx::PHI_DOT] = acc[1];
+        dx[idx::R_A_DOT] = rdd[0];
+        dx[idx::R_B_DOT] = rdd[1];
+        Derived {
+            tau_a,
+            tau_b,
+            omega_a,
+            omega_b,
+            roll: roll_geometry(r_a, r_b, p.chassis.d),
+        }
+    }
+
+    /// Checked derivatives for f64 states.
+    pub fn derivatives(
+        &self,
+        x: &StateVec<Real>,
+        u: &Inputs<Real>,
+        dx: &mut StateVec<Real>,
+    ) -> Result<Derived<Real>, ModelError> {
+        self.check(x, u)?;
+        let d = self.derivatives_unchecked(x, u, dx);
+        if !d.tau_a.is_finite() {
+            return Err(ModelError::ServoSingular { value: d.tau_a });
+        }
+        Ok(d)
+    }
+
+    /// Kinetic energy nu' M nu / 2 [J].
+    pub fn kinetic_energy(&self, x: &StateVec<Real>) -> Real {
+        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
+        let wa = self.wheel.shape(r_a, self.p.sma.t_m);
+        let wb = self.wheel.shape(r_b, self.p.sma.t_m);
+        let b = self.blocks(r_a, r_b, &wa.inertia, &wb.inertia);
+        let (v, om, ra, rb) = (x[idx::V], x[idx::PHI_DOT], x[idx::R_A_DOT], x[idx::R_B_DOT]);
+        0.5 * (b.m[0] * v * v + 2.0 * b.m[1] * v * om + b.m[2] * om * om)
+            + 0.5 * (b.n[0] * ra * ra + 2.0 * b.n[1] * ra * rb + b.n[2] * rb * rb)
+    }
+
+    /// Potential energy by part (Eq. 26) at temperatures T_A, T_B [J].
+    pub fn potential_parts(&self, x: &StateVec<Real>, t_a: Real, t_b: Real) -> PotentialParts {
+        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
+        let wa = self.wheel.shape(r_a, t_a);
+        let wb = self.wheel.shape(r_b, t_b);
+        let rg = roll_geometry(r_a, r_b, self.p.chassis.d);
+        PotentialParts {
+            sma_a: wa.e_sma,
+            sma_b: wb.e_sma,
+            bias_a: wa.e_bias,
+            bias_b: wb.e_bias,
+            gravity: self.m_t * self.p.g * rg.h,
+        }
+    }
+
+    /// Total mechanical energy E = T + V [J].
+    pub fn energy(&self, x: &StateVec<Real>, t_a: Real, t_b: Real) -> Real {
+        self.kinetic_energy(x) + self.potential_parts(x, t_a, t_b).total()
+    }
+
+    /// Terms of the power balance for given torques and temperature rates.
+    pub fn power_balance(
+        &self,
+        x: &StateVec<Real>,
+        u: &Inputs<Real>,
+        tau: [Real; 2],
+        t_rate: [Real; 2],
+    ) -> PowerBalance {
+        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
+        let (v, om, ra, rb) = (x[idx::V], x[idx::PHI_DOT], x[idx::R_A_DOT], x[idx::R_B_DOT]);
+        let w = roll_geometry(r_a, r_b, self.p.chassis.d).w;
+        let oa = (v - w * om) / r_a;
+        let ob = (v + w * om) / r_b;
+        let wa = self.wheel.shape(r_a, u.t_a);
+        let wb = self.wheel.shape(r_b, u.t_b);
+        PowerBalance {
+            motor: tau[0] * oa + tau[1] * ob,
+            soil: u.f_a * ra + u.f_b * rb,
+            dissipated: self.p.xi_w * (oa * oa + ob * ob) + self.p.xi * (ra * ra + rb * rb),
+            thermal: wa.e_sma_t * t_rate[0] + wb.e_sma_t * t_rate[1],
+        }
+    }
+
+    /// Everything a user plots, at one state (runs the derivatives for the applied torques).
+    pub fn outputs(&self, x: &StateVec<Real>, u: &Inputs<Real>) -> Result<Outputs, ModelError> {
+        let mut dx = [0.0; NX];
+        let d = self.derivatives(x, u, &mut dx)?;
+        let pot = self.potential_parts(x, u.t_a, u.t_b);
+        let pb = self.power_balance(x, u, [d.tau_a, d.tau_b], [0.0, 0.0]);
+        let (sphi, cphi) = x[idx::PHI].sin_cos();
+        let (px, py) = (x[idx::X], x[idx::Y]);
+        let w = d.roll.w;
+        let wa = self.wheel.shape(x[idx::R_A], u.t_a);
+        let wb = self.wheel.shape(x[idx::R_B], u.t_b);
+        Ok(Outputs {
+            theta: d.roll.theta,
+            omega_a: d.omega_a,
+            omega_b: d.omega_b,
+            tau_a: d.tau_a,
+            tau_b: d.tau_b,
+            e_kin: self.kinetic_energy(x),
+            e_pot: pot.total(),
+            potential: pot,
+            contact_a: [px - w * sphi, py + w * cphi],
+            contact_b: [px + w * sphi, py - w * cphi],
+            g: [px - d.roll.sigma * sphi, py + d.roll.sigma * cphi, d.roll.h],
+            half_track: w,
+            l1_a: wa.l1,
+            l1_b: wb.l1,
+            l2_a: wa.l2,
+            l2_b: wb.l2,
+            p_motor: pb.motor,
+            p_soil: pb.soil,
+            p_diss: pb.dissipated,
+        })
+    }
+
+    /// dV/dR of one wheel in the symmetric configuration R_A = R_B = R at temperature T
+    /// (actuators plus half the weight) [N].
+    pub fn symmetric_radial_force(&self, r: Real, t: Real) -> Real {
+        self.wheel.shape(r, t).force_r + 0.5 * self.m_t * self.p.g
+    }
+
+    /// Static equilibria of the symmetric wheel at temperature T, largest radius first:
+    /// (radius, stable). Found by scanning dV/dR and bisecting each sign change.
+    pub fn symmetric_equilibria(&self, t: Real) -> Vec<(Real, bool)> {
+        let cell = &self.wheel.cell;
+        let n = 4000;
+        let lo = cell.r_closed + 1e-9;
+        let hi = cell.r_open - 1e-9;
+        let f = |r: Real| self.symmetric_radial_force(r, t);
+        let mut out = Vec::new();
+        let mut r_prev = hi;
+        let mut f_prev = f(hi);
+        for i in 1..=n {
+            let r = hi - (hi - lo) * i as Real / n as Real;
+            let fr = f(r);
+            if fr == 0.0 || (fr < 0.0) != (f_prev < 0.0) {
+                let (mut a, mut b) = (r, r_prev);
+                let fa0 = fr;
+                for _ in 0..200 {
+                    let mid = 0.5 * (a + b);
+                    if (f(mid) < 0.0) == (fa0 < 0.0) {
+                        a = mid
+                    } else {
+                        b = mid
+                    }
+                }
+                // Stable where dV/dR goes from negative (left) to positive (right).
+                out.push((0.5 * (a + b), fa0 < 0.0));
+            }
+            r_prev = r;
+            f_prev = fr;
+        }
+        out
+    }
+
+    /// The open (largest-radius) stable static equilibrium at temperature T, at rest.
+    pub fn open_equilibrium(&self, t: Real) -> Option<Real> {
+        self.symmetric_equilibria(t)
+            .into_iter()
+            .find(|&(_, stable)| stable)
+            .map(|(r, _)| r)
+    }
+
+    /// The default initial state: at rest at the origin, heading +x, both wheels at the open
+    /// cold (288 K) equilibrium.
+    pub fn default_state(&self) -> Result<StateVec<Real>, ModelError> {
+        let r = self
+            .open_equilibrium(288.0)
+            .ok_or(ModelError::InvalidParameter {
+                name: "L1_0",
+                value: self.p.sma.l1_0,
+                reason: "no stable wheel equilibrium exists at 288 K",
+            })?;
+        let mut x = [0.0; NX];
+        x[idx::R_A] = r;
+        x[idx::R_B] = r;
+        Ok(x)
+    }
+
+    /// Constant used by generic code.
+    #[doc(hidden)]
+    pub fn lift<S: Scalar>(v: Real) -> S {
+        c(v)
+    }
+}
+
+#[doc(hidden)]
+pub fn _unused<S: DualNum<Real>>() {}
