@@ -1,7 +1,7 @@
 //! The pure physics of the origami-wheel robot (Fonseca & Savi 2020): no FMI types here.
 mod error;
 mod kinematics;
-// mod lagrange8; (being written)
+mod lagrange8;
 mod math;
 mod origami;
 mod params;
@@ -11,6 +11,7 @@ mod wheel;
 
 pub use self::error::ModelError;
 pub use self::kinematics::{roll_geometry, RollGeometry};
+pub use self::lagrange8::{Lagrange8, Lagrange8Solution};
 
 pub use self::math::{Real, Scalar};
 pub use self::origami::{CellGeometry, CellShape};

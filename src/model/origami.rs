@@ -60,7 +60,8 @@ impl CellGeometry {
             return Err(ModelError::InvalidParameter {
                 name: "b",
                 value: p.b,
-                reason: "the unit cell does not close consistently (Eq. 2 has no solution at R = a)",
+                reason:
+                    "the unit cell does not close consistently (Eq. 2 has no solution at R = a)",
             });
         }
         // Largest R in (a, a/sin(pi/8)) up to which Eq. 2 keeps a solution: scan, then bisect.
@@ -168,6 +169,11 @@ mod tests {
     fn default_range_is_the_expected_one() {
         let g = CellGeometry::new(OrigamiCellParams::default()).unwrap();
         assert!((g.r_closed - 0.0625).abs() < 1e-12);
-        assert!(g.r_open > 0.155 && g.r_open < 0.1633, "r_open = {}", g.r_open);
+        // Fully open when L1 = 2a (theta_c = pi/2), unless Eq. 2 fails first.
+        assert!(
+            g.r_open > 0.155 && g.r_open <= 0.0625 / (PI / 8.0).sin(),
+            "r_open = {}",
+            g.r_open
+        );
     }
 }

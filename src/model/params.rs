@@ -81,7 +81,7 @@ impl Default for SmaSpringParams {
             big_d_s: 2.5e-3,
             n_s: 10.0,
             count: 8.0,
-            l1_0: 0.088_23,
+            l1_0: 0.087_655,
         }
     }
 }

@@ -12,12 +12,12 @@
 //! generalized forces (torques, rolling resistance, soil forces, damping, potential, Eq. 26).
 use super::error::ModelError;
 use super::kinematics::{roll_geometry, RollGeometry};
-use super::math::{c, Real, Scalar};
+use super::math::{Real, Scalar};
 use super::origami::CellGeometry;
 use super::params::{DriveMode, RobotParams};
 use super::sma::{BiasSpring, SmaSpring};
 use super::wheel::{Wheel, WheelInertia, WheelShape};
-use num_dual::{Dual, DualNum};
+use num_dual::Dual;
 
 /// Number of continuous states.
 pub const NX: usize = 9;
@@ -242,7 +242,13 @@ impl Robot {
     /// Reduced mass matrix and geometry, generic so that it can be differentiated in R.
     #[inline]
     #[allow(clippy::too_many_arguments)]
-    fn blocks<E: Scalar>(&self, r_a: E, r_b: E, ia: &WheelInertia<E>, ib: &WheelInertia<E>) -> Blocks<E> {
+    fn blocks<E: Scalar>(
+        &self,
+        r_a: E,
+        r_b: E,
+        ia: &WheelInertia<E>,
+        ib: &WheelInertia<E>,
+    ) -> Blocks<E> {
         let d = self.p.chassis.d;
         let m_t = self.m_t;
         let m_w = self.p.wheel.m_w;
@@ -286,7 +292,10 @@ impl Robot {
         ];
         for (name, value) in NAMES.iter().zip(x.iter()) {
             if !value.is_finite() {
-                return Err(ModelError::NonFinite { name, value: *value });
+                return Err(ModelError::NonFinite {
+                    name,
+                    value: *value,
+                });
             }
         }
         u.check()?;
@@ -356,9 +365,20 @@ impl Robot {
 
         // Mdot nu - dT/dr (block by block).
         let mv = |mm: [S; 3], a: S, b: S| [mm[0] * a + mm[1] * b, mm[1] * a + mm[2] * b];
-        let quad = |mm: [S; 3], a: S, b: S| (mm[0] * a * a + mm[1] * a * b * 2.0 + mm[2] * b * b) * 0.5;
-        let mdot = [m_a[0] * rad + m_b[0] * rbd, m_a[1] * rad + m_b[1] * rbd, m_a[2] * rad + m_b[2] * rbd];
-        let ndot = [n_a[0] * rad + n_b[0] * rbd, n_a[1] * rad + n_b[1] * rbd, n_a[2] * rad + n_b[2] * rbd];
+        // The diagonal terms are summed first so that the A <-> B mirror is exact in floating
+        // point: symmetric inputs then keep R_A == R_B bit for bit.
+        let quad =
+            |mm: [S; 3], a: S, b: S| (mm[0] * a * a + mm[2] * b * b + mm[1] * a * b * 2.0) * 0.5;
+        let mdot = [
+            m_a[0] * rad + m_b[0] * rbd,
+            m_a[1] * rad + m_b[1] * rbd,
+            m_a[2] * rad + m_b[2] * rbd,
+        ];
+        let ndot = [
+            n_a[0] * rad + n_b[0] * rbd,
+            n_a[1] * rad + n_b[1] * rbd,
+            n_a[2] * rad + n_b[2] * rbd,
+        ];
         let cv = mv(mdot, v, om);
         let cr = mv(ndot, rad, rbd);
         let dt_dra = quad(m_a, v, om) + quad(n_a, rad, rbd);
@@ -439,6 +459,20 @@ impl Robot {
             return Err(ModelError::ServoSingular { value: d.tau_a });
         }
         Ok(d)
+    }
+
+    /// The constrained (reduced) mass matrix in the quasi-velocities (v, Phi_dot, R_A_dot,
+    /// R_B_dot); block-diagonal, as Eq. 32 says.
+    pub fn mass_matrix(&self, r_a: Real, r_b: Real) -> [[Real; 4]; 4] {
+        let wa = self.wheel.shape(r_a, self.p.sma.t_m);
+        let wb = self.wheel.shape(r_b, self.p.sma.t_m);
+        let b = self.blocks(r_a, r_b, &wa.inertia, &wb.inertia);
+        [
+            [b.m[0], b.m[1], 0.0, 0.0],
+            [b.m[1], b.m[2], 0.0, 0.0],
+            [0.0, 0.0, b.n[0], b.n[1]],
+            [0.0, 0.0, b.n[1], b.n[2]],
+        ]
     }
 
     /// Kinetic energy nu' M nu / 2 [J].
@@ -592,13 +626,4 @@ impl Robot {
         x[idx::R_B] = r;
         Ok(x)
     }
-
-    /// Constant used by generic code.
-    #[doc(hidden)]
-    pub fn lift<S: Scalar>(v: Real) -> S {
-        c(v)
-    }
 }
-
-#[doc(hidden)]
-pub fn _unused<S: DualNum<Real>>() {}

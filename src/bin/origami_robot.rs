@@ -1,3 +1,0 @@
-fn main() {
-    eprintln!("not yet: the scenario runner is being written");
-}

@@ -1,0 +1,266 @@
+//! An independent second formulation, for verification: the paper's 8 coordinates
+//! q = (x, y, Phi, theta, R_A, R_B, phi_A, phi_B) with the four constraints of Table 1
+//! (Eqs. 15, 16, 19, 21) enforced by Lagrange multipliers (Eq. 22), solved as a KKT system.
+//!
+//! Nothing here reuses the reduced equations of `robot.rs`: the kinetic energy is built from
+//! world-frame body positions and rotation matrices (yaw, then roll, then spin, Eq. 7), the
+//! velocities and all Lagrangian derivatives come from automatic differentiation, and the
+//! constraint rows are Table 1 as printed (with its sign conventions).
+use super::kinematics::roll_geometry;
+use super::math::{Real, Scalar};
+use super::robot::{idx, Inputs, Robot, StateVec};
+use nalgebra::{DMatrix, DVector, SVector};
+use num_dual::{gradient, hessian, Dual};
+
+type M3<S> = [[S; 3]; 3];
+
+fn mat_mul<S: Scalar>(a: &M3<S>, b: &M3<S>) -> M3<S> {
+    let mut r = [[S::zero(); 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+        }
+    }
+    r
+}
+
+fn rot_z<S: Scalar>(t: S) -> M3<S> {
+    let (s, c) = t.sin_cos();
+    let (o, l) = (S::zero(), S::one());
+    [[c, -s, o], [s, c, o], [o, o, l]]
+}
+
+/// The paper's C->P matrix (Eq. 7): its columns are the axes of P in C.
+fn roll_paper<S: Scalar>(t: S) -> M3<S> {
+    let (s, c) = t.sin_cos();
+    let (o, l) = (S::zero(), S::one());
+    [[l, o, o], [o, c, s], [o, -s, c]]
+}
+
+fn rot_y<S: Scalar>(t: S) -> M3<S> {
+    let (s, c) = t.sin_cos();
+    let (o, l) = (S::zero(), S::one());
+    [[c, o, s], [o, l, o], [-s, o, c]]
+}
+
+/// The KKT solution at one state.
+#[derive(Debug, Clone)]
+pub struct Lagrange8Solution {
+    /// Accelerations of the 8 coordinates.
+    pub qdd: [Real; 8],
+    /// Lagrange multipliers of Eqs. 15, 16, 19, 21.
+    pub lambda: [Real; 4],
+    /// Constraint residuals A(q) qdot of the given velocities.
+    pub velocity_residual: [Real; 4],
+}
+
+/// The 8-coordinate, 4-multiplier reference model.
+pub struct Lagrange8<'a> {
+    pub robot: &'a Robot,
+}
+
+impl<'a> Lagrange8<'a> {
+    pub fn new(robot: &'a Robot) -> Self {
+        Lagrange8 { robot }
+    }
+
+    /// Kinetic energy from the bodies: chassis (mass m_G, principal moments J1..J3 in P),
+    /// wheels (mass m_W at G_A, G_B, moments I1, I2, I1 in the wheel frames) and the wheels'
+    /// internal radial motion mu(R) Rdot^2 / 2.
+    pub fn kinetic<S: Scalar>(&self, q: &[S; 8], qd: &[S; 8]) -> S {
+        let rb = self.robot;
+        let p = rb.params();
+        let d = p.chassis.d;
+        let e: Vec<Dual<S, Real>> = (0..8).map(|i| Dual::new(q[i], qd[i])).collect();
+        let qp = mat_mul(&rot_z(e[2]), &roll_paper(e[3]));
+        let qa = mat_mul(&qp, &rot_y(e[6]));
+        let qb = mat_mul(&qp, &rot_y(e[7]));
+        let rbar = (e[4] + e[5]) * 0.5;
+        let h = [e[0], e[1], Dual::from_re(S::zero())];
+        let col = |m: &M3<Dual<S, Real>>, j: usize| [m[0][j], m[1][j], m[2][j]];
+        let (ey, ez) = (col(&qp, 1), col(&qp, 2));
+        let g: Vec<Dual<S, Real>> = (0..3).map(|k| h[k] + rbar * ez[k]).collect();
+        let ga: Vec<Dual<S, Real>> = (0..3).map(|k| g[k] + ey[k] * d).collect();
+        let gb: Vec<Dual<S, Real>> = (0..3).map(|k| g[k] - ey[k] * d).collect();
+        let speed2 = |v: &[Dual<S, Real>]| v.iter().fold(S::zero(), |acc, c| acc + c.eps * c.eps);
+        // Body angular velocity: vee(Q^T Qdot).
+        let omega = |m: &M3<Dual<S, Real>>| {
+            let w = |i: usize, j: usize| {
+                (0..3).fold(S::zero(), |acc, k| acc + m[k][i].re * m[k][j].eps)
+            };
+            [w(2, 1), w(0, 2), w(1, 0)]
+        };
+        let [j1, j2, j3] = rb.chassis_inertia();
+        let wp = omega(&qp);
+        let mut t = speed2(&g) * (0.5 * p.chassis.m_g)
+            + (wp[0] * wp[0] * j1 + wp[1] * wp[1] * j2 + wp[2] * wp[2] * j3) * 0.5;
+        for (k, (gi, qi)) in [(&ga, &qa), (&gb, &qb)].into_iter().enumerate() {
+            let r = q[4 + k];
+            let [l2, l2_r, l2_rr] = rb.cell().l2_derivatives(r);
+            let inertia = rb.wheel().inertia(r, l2, l2_r, l2_rr);
+            let wi = omega(qi);
+            t += speed2(gi) * (0.5 * p.wheel.m_w)
+                + ((wi[0] * wi[0] + wi[2] * wi[2]) * inertia.i1 + wi[1] * wi[1] * inertia.i2) * 0.5
+                + inertia.mu * qd[4 + k] * qd[4 + k] * 0.5;
+        }
+        t
+    }
+
+    /// Potential energy: gravity of the three bodies from their world heights, plus the
+    /// actuators of both wheels (Eq. 26).
+    pub fn potential<S: Scalar>(&self, q: &[S; 8], t_a: Real, t_b: Real) -> S {
+        let rb = self.robot;
+        let p = rb.params();
+        let (s, c) = q[3].sin_cos();
+        let rbar = (q[4] + q[5]) * 0.5;
+        // Heights: G = R e_z2 (e_z2 has vertical component cos(theta)); the axle
+        // e_y2 has vertical component -sin(theta).
+        let zg = rbar * c;
+        let za = zg - s * p.chassis.d;
+        let zb = zg + s * p.chassis.d;
+        let wa = rb.wheel().shape(q[4], S::from(t_a));
+        let wb = rb.wheel().shape(q[5], S::from(t_b));
+        (zg * p.chassis.m_g + (za + zb) * p.wheel.m_w) * p.g
+            + wa.e_sma
+            + wa.e_bias
+            + wb.e_sma
+            + wb.e_bias
+    }
+
+    /// Constraint rows of Table 1 (A(q) qdot = 0).
+    pub fn constraints<S: Scalar>(&self, q: &[S; 8]) -> [[S; 8]; 4] {
+        let d = self.robot.params().chassis.d;
+        let (sp, cp) = q[2].sin_cos();
+        let (st, ct) = q[3].sin_cos();
+        let big_d = (q[4] - q[5]) * 0.5;
+        let lever = ct * d - big_d * st;
+        let o = S::zero();
+        [
+            [cp, sp, -lever, o, o, o, -q[4], o],
+            [cp, sp, lever, o, o, o, o, -q[5]],
+            [o, o, o, lever, ct * 0.5, -(ct * 0.5), o, o],
+            [sp, -cp, o, o, o, o, o, o],
+        ]
+    }
+
+    /// Map a production state to (q, qdot), with the wheel angles phi_A, phi_B given.
+    pub fn coordinates(&self, x: &StateVec<Real>, phi: [Real; 2]) -> ([Real; 8], [Real; 8]) {
+        let d = self.robot.params().chassis.d;
+        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
+        let rg = roll_geometry(r_a, r_b, d);
+        let (v, om) = (x[idx::V], x[idx::PHI_DOT]);
+        let (ra, rbd) = (x[idx::R_A_DOT], x[idx::R_B_DOT]);
+        let (sp, cp) = x[idx::PHI].sin_cos();
+        let q = [
+            x[idx::X],
+            x[idx::Y],
+            x[idx::PHI],
+            rg.theta,
+            r_a,
+            r_b,
+            phi[0],
+            phi[1],
+        ];
+        let qd = [
+            v * cp,
+            v * sp,
+            om,
+            rg.theta_a * ra + rg.theta_b * rbd,
+            ra,
+            rbd,
+            (v - rg.w * om) / r_a,
+            (v + rg.w * om) / r_b,
+        ];
+        (q, qd)
+    }
+
+    /// Solve the KKT system M qdd - A' lambda = Q - c - dV/dq, A qdd = -Adot qdot, with the
+    /// torques given (in speed mode pass the servo's torques).
+    pub fn solve(
+        &self,
+        q: &[Real; 8],
+        qd: &[Real; 8],
+        u: &Inputs<Real>,
+        tau: [Real; 2],
+    ) -> Lagrange8Solution {
+        let p = self.robot.params();
+        let z: SVector<Real, 16> = SVector::from_fn(|i, _| if i < 8 { q[i] } else { qd[i - 8] });
+        let (_, grad, hess) = hessian(
+            |z| {
+                let qq: [_; 8] = std::array::from_fn(|i| z[i]);
+                let qqd: [_; 8] = std::array::from_fn(|i| z[i + 8]);
+                self.kinetic(&qq, &qqd)
+            },
+            z,
+        );
+        let qv: SVector<Real, 8> = SVector::from_fn(|i, _| q[i]);
+        let (_, dv) = gradient(
+            |qq| {
+                let a: [_; 8] = std::array::from_fn(|i| qq[i]);
+                self.potential(&a, u.t_a, u.t_b)
+            },
+            qv,
+        );
+        // Adot qdot by a directional derivative of A along qdot.
+        let qe: [Dual<Real, Real>; 8] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
+        let ae = self.constraints(&qe);
+        let forces = [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            u.f_a - p.xi * qd[4],
+            u.f_b - p.xi * qd[5],
+            tau[0] - p.xi_w * qd[6],
+            tau[1] - p.xi_w * qd[7],
+        ];
+        let mut k = DMatrix::<Real>::zeros(12, 12);
+        let mut rhs = DVector::<Real>::zeros(12);
+        for i in 0..8 {
+            let mut ci = -grad[i];
+            for j in 0..8 {
+                k[(i, j)] = hess[(8 + i, 8 + j)];
+                ci += hess[(8 + i, j)] * qd[j];
+            }
+            rhs[i] = forces[i] - ci - dv[i];
+        }
+        let mut residual = [0.0; 4];
+        for r in 0..4 {
+            let mut adot_qd = 0.0;
+            for j in 0..8 {
+                k[(8 + r, j)] = ae[r][j].re;
+                k[(j, 8 + r)] = -ae[r][j].re;
+                adot_qd += ae[r][j].eps * qd[j];
+                residual[r] += ae[r][j].re * qd[j];
+            }
+            rhs[8 + r] = -adot_qd;
+        }
+        let sol = k.lu().solve(&rhs).expect("KKT matrix is singular");
+        Lagrange8Solution {
+            qdd: std::array::from_fn(|i| sol[i]),
+            lambda: std::array::from_fn(|i| sol[8 + i]),
+            velocity_residual: residual,
+        }
+    }
+
+    /// Production-state accelerations (v_dot, Phi_dot_dot, R_A_dd, R_B_dd) from the KKT solve.
+    pub fn reduced_accelerations(
+        &self,
+        x: &StateVec<Real>,
+        u: &Inputs<Real>,
+        tau: [Real; 2],
+    ) -> [Real; 4] {
+        let (q, qd) = self.coordinates(x, [0.3, -1.1]);
+        let s = self.solve(&q, &qd, u, tau);
+        let (sp, cp) = q[2].sin_cos();
+        // v = xdot cos(Phi) + ydot sin(Phi); its rate adds Phi_dot times the lateral velocity,
+        // which the constraint (Eq. 21) makes zero.
+        let lateral = -qd[0] * sp + qd[1] * cp;
+        [
+            s.qdd[0] * cp + s.qdd[1] * sp + qd[2] * lateral,
+            s.qdd[2],
+            s.qdd[4],
+            s.qdd[5],
+        ]
+    }
+}
