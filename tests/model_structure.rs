@@ -389,3 +389,53 @@ fn heating_closes_the_wheel_cooling_reopens_it_and_heating_a_turns_left() {
         "the speed servo holds 2 m/s"
     );
 }
+
+/// Fig. 12: in speed mode the heated wheel's torque rises (and the speed holds); in torque
+/// mode the speed drops while the wheel is hot. Averages over 2 s of a long hot plateau (the
+/// radial mode rings for seconds after the snap-through at 0.2 % damping).
+#[test]
+fn fig12_speed_mode_torque_rises_and_torque_mode_speed_drops() {
+    let hot = |t: f64| {
+        if t < 1.0 {
+            288.0
+        } else if t < 2.0 {
+            288.0 + 72.0 * (t - 1.0)
+        } else {
+            360.0
+        }
+    };
+    let inputs = |t: f64| Inputs {
+        t_a: hot(t),
+        tau_a: 0.0141,
+        tau_b: 0.0141,
+        ..Inputs::default()
+    };
+    let h = 2e-4;
+    let mut results = vec![];
+    for mode in [DriveMode::Speed, DriveMode::Torque] {
+        let rb = robot(mode);
+        let mut x0 = rb.default_state().unwrap();
+        x0[idx::V] = 2.0;
+        let traj = run_rk4(&rb, x0, inputs, h, 10.0);
+        let mean = |t0: f64, t1: f64| {
+            let (i0, i1) = ((t0 / h) as usize, (t1 / h) as usize);
+            let mut acc = [0.0; 3];
+            for (i, x) in traj.iter().enumerate().take(i1).skip(i0) {
+                let mut dx = [0.0; NX];
+                let d = rb.derivatives(x, &inputs(i as f64 * h), &mut dx).unwrap();
+                acc[0] += x[idx::V];
+                acc[1] += d.tau_a;
+                acc[2] += x[idx::R_A];
+            }
+            acc.map(|a| a / (i1 - i0) as f64)
+        };
+        results.push((mean(0.2, 0.9), mean(8.0, 10.0)));
+    }
+    let ([v0, tau0, r0], [v1, tau1, r1]) = results[0];
+    eprintln!("speed mode: v {v0:.4} -> {v1:.4} m/s, tau_A {tau0:.5} -> {tau1:.5} N.m, R_A {r0:.4} -> {r1:.4}");
+    assert!(r1 < 0.9 * r0);
+    assert!((v1 - 2.0).abs() < 1e-3 && tau1 > 1.05 * tau0);
+    let ([v0, tau0, _], [v1, tau1, _]) = results[1];
+    eprintln!("torque mode: v {v0:.4} -> {v1:.4} m/s, tau_A {tau0:.5} -> {tau1:.5} N.m");
+    assert!((tau1 - tau0).abs() < 1e-15 && v1 < 0.95 * v0);
+}
