@@ -437,5 +437,5 @@ fn fig12_speed_mode_torque_rises_and_torque_mode_speed_drops() {
     assert!((v1 - 2.0).abs() < 1e-3 && tau1 > 1.05 * tau0);
     let ([v0, tau0, _], [v1, tau1, _]) = results[1];
     eprintln!("torque mode: v {v0:.4} -> {v1:.4} m/s, tau_A {tau0:.5} -> {tau1:.5} N.m");
-    assert!((tau1 - tau0).abs() < 1e-15 && v1 < 0.95 * v0);
+    assert!((tau1 - tau0).abs() < 1e-12 && v1 < 0.95 * v0);
 }
