@@ -1,0 +1,92 @@
+//! The FMI 2.0 Model Exchange state machine as bit flags, with one mask of allowed states per
+//! function (FMI 2.0.4, section 3.2.3).
+
+/// The state (mode) of an instance. Exactly one flag is set at a time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ModelState(pub u32);
+
+impl ModelState {
+    pub const START_AND_END: ModelState = ModelState(1 << 0);
+    pub const INSTANTIATED: ModelState = ModelState(1 << 1);
+    pub const INITIALIZATION_MODE: ModelState = ModelState(1 << 2);
+    pub const EVENT_MODE: ModelState = ModelState(1 << 3);
+    pub const CONTINUOUS_TIME_MODE: ModelState = ModelState(1 << 4);
+    pub const TERMINATED: ModelState = ModelState(1 << 5);
+    pub const ERROR: ModelState = ModelState(1 << 6);
+    pub const FATAL: ModelState = ModelState(1 << 7);
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelState::START_AND_END => "StartAndEnd",
+            ModelState::INSTANTIATED => "Instantiated",
+            ModelState::INITIALIZATION_MODE => "InitializationMode",
+            ModelState::EVENT_MODE => "EventMode",
+            ModelState::CONTINUOUS_TIME_MODE => "ContinuousTimeMode",
+            ModelState::TERMINATED => "Terminated",
+            ModelState::ERROR => "Error",
+            ModelState::FATAL => "Fatal",
+            _ => "invalid",
+        }
+    }
+
+    pub fn is_in(self, mask: Mask) -> bool {
+        self.0 & mask.0 != 0
+    }
+
+    /// Decode a stored mode (FMU state blobs); only the non-error modes are accepted.
+    pub fn from_bits(bits: u32) -> Option<ModelState> {
+        [
+            ModelState::INSTANTIATED,
+            ModelState::INITIALIZATION_MODE,
+            ModelState::EVENT_MODE,
+            ModelState::CONTINUOUS_TIME_MODE,
+            ModelState::TERMINATED,
+        ]
+        .into_iter()
+        .find(|m| m.0 == bits)
+    }
+}
+
+/// A set of states in which a function may be called.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mask(pub u32);
+
+const INST: u32 = ModelState::INSTANTIATED.0;
+const INIT: u32 = ModelState::INITIALIZATION_MODE.0;
+const EVENT: u32 = ModelState::EVENT_MODE.0;
+const CONT: u32 = ModelState::CONTINUOUS_TIME_MODE.0;
+const TERM: u32 = ModelState::TERMINATED.0;
+const ERR: u32 = ModelState::ERROR.0;
+
+/// Everything but StartAndEnd and Fatal.
+const LIVE: u32 = INST | INIT | EVENT | CONT | TERM | ERR;
+/// States in which values can be read.
+const READABLE: u32 = INIT | EVENT | CONT | TERM | ERR;
+
+pub const ALLOWED_SET_DEBUG_LOGGING: Mask = Mask(LIVE);
+// fmi2FreeInstance is allowed in every state (also Fatal).
+pub const ALLOWED_SETUP_EXPERIMENT: Mask = Mask(INST);
+pub const ALLOWED_ENTER_INITIALIZATION_MODE: Mask = Mask(INST);
+pub const ALLOWED_EXIT_INITIALIZATION_MODE: Mask = Mask(INIT);
+pub const ALLOWED_TERMINATE: Mask = Mask(EVENT | CONT);
+pub const ALLOWED_RESET: Mask = Mask(LIVE);
+pub const ALLOWED_GET_VALUES: Mask = Mask(READABLE);
+/// Which variable may be set in which state is checked per variable as well.
+pub const ALLOWED_SET_VALUES: Mask = Mask(INST | INIT | EVENT | CONT);
+pub const ALLOWED_SET_PARAMETERS: Mask = Mask(INST | INIT);
+pub const ALLOWED_SET_INPUTS: Mask = Mask(INST | INIT | EVENT | CONT);
+pub const ALLOWED_GET_FMU_STATE: Mask = Mask(LIVE);
+pub const ALLOWED_SET_FMU_STATE: Mask = Mask(LIVE);
+pub const ALLOWED_FREE_FMU_STATE: Mask = Mask(LIVE);
+pub const ALLOWED_SERIALIZE: Mask = Mask(LIVE);
+pub const ALLOWED_GET_DIRECTIONAL_DERIVATIVE: Mask = Mask(READABLE);
+pub const ALLOWED_ENTER_EVENT_MODE: Mask = Mask(EVENT | CONT);
+pub const ALLOWED_NEW_DISCRETE_STATES: Mask = Mask(EVENT);
+pub const ALLOWED_ENTER_CONTINUOUS_TIME_MODE: Mask = Mask(EVENT);
+pub const ALLOWED_COMPLETED_INTEGRATOR_STEP: Mask = Mask(CONT);
+pub const ALLOWED_SET_TIME: Mask = Mask(EVENT | CONT);
+pub const ALLOWED_SET_CONTINUOUS_STATES: Mask = Mask(EVENT | CONT);
+pub const ALLOWED_GET_DERIVATIVES: Mask = Mask(READABLE);
+pub const ALLOWED_GET_EVENT_INDICATORS: Mask = Mask(READABLE);
+pub const ALLOWED_GET_CONTINUOUS_STATES: Mask = Mask(READABLE);
+pub const ALLOWED_GET_NOMINALS: Mask = Mask(LIVE);

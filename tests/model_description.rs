@@ -1,0 +1,199 @@
+//! The committed `modelDescription/modelDescription.xml` must equal the one generated from the
+//! variable table, and the GUID compiled into the library must be the one of that XML.
+//! Regenerate with: UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test model_description
+use OrigamiRobot::fmi2::guid::{guid_attribute, guid_of_xml};
+use OrigamiRobot::model::{idx, Robot, RobotParams, NX};
+use OrigamiRobot::variables::{
+    model_description_xml, start_value, Access, Defaults, DEFAULT_EXPERIMENT, VARIABLES,
+};
+use OrigamiRobot::GUID;
+
+const COMMITTED: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/modelDescription/modelDescription.xml"
+);
+const HOW: &str = "regenerate it with `UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test \
+                   model_description`, rebuild, and commit modelDescription/modelDescription.xml";
+
+fn generated() -> String {
+    model_description_xml().expect("the XML can be generated")
+}
+
+#[test]
+fn committed_xml_equals_generated() {
+    let xml = generated();
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::write(COMMITTED, &xml).expect("write the committed XML");
+        eprintln!("wrote {COMMITTED}; now rebuild so that the library gets the new GUID");
+        return;
+    }
+    let committed = std::fs::read_to_string(COMMITTED)
+        .unwrap_or_else(|_| panic!("{COMMITTED} is missing: {HOW}"));
+    assert!(
+        committed == xml,
+        "{COMMITTED} differs from the XML generated from src/variables.rs: {HOW}"
+    );
+}
+
+#[test]
+fn compiled_guid_is_the_guid_of_the_xml() {
+    let xml = generated();
+    let attr = guid_attribute(&xml).expect("guid attribute");
+    assert_eq!(Some(attr.to_owned()), guid_of_xml(&xml));
+    assert_eq!(
+        attr, GUID,
+        "the library was compiled with another GUID than the generated XML has: {HOW}"
+    );
+    // The GUID changes with any content change (here: one character of a description).
+    let edited = xml.replacen(
+        "Radius of the origami wheel A",
+        "Radius of the origami wheel a",
+        1,
+    );
+    assert_ne!(guid_of_xml(&edited), guid_of_xml(&xml));
+    // ... but not with the guid value itself.
+    let reguid = xml.replacen(attr, "{whatever}", 1);
+    assert_eq!(guid_of_xml(&reguid), guid_of_xml(&xml));
+    assert!(
+        regex_like_uuid(attr),
+        "GUID {attr} is not formatted like a UUID"
+    );
+}
+
+fn regex_like_uuid(s: &str) -> bool {
+    let inner = s.strip_prefix('{').and_then(|s| s.strip_suffix('}'));
+    let Some(inner) = inner else { return false };
+    let parts: Vec<&str> = inner.split('-').collect();
+    parts.iter().map(|p| p.len()).collect::<Vec<_>>() == [8, 4, 4, 4, 12]
+        && parts
+            .iter()
+            .all(|p| p.chars().all(|c| c.is_ascii_hexdigit()))
+}
+
+/// Value of attribute `key` inside the element text `el`.
+fn attr<'a>(el: &'a str, key: &str) -> Option<&'a str> {
+    let pat = format!(" {key}=\"");
+    let start = el.find(&pat)? + pat.len();
+    Some(&el[start..start + el[start..].find('"')?])
+}
+
+/// The ScalarVariable elements in order.
+fn scalar_variables(xml: &str) -> Vec<&str> {
+    xml.split("<ScalarVariable")
+        .skip(1)
+        .map(|s| &s[..s.find("</ScalarVariable>").unwrap()])
+        .collect()
+}
+
+#[test]
+fn starts_come_from_the_model_defaults() {
+    let xml = generated();
+    let d = Defaults::new().unwrap();
+    let svs = scalar_variables(&xml);
+    assert_eq!(svs.len(), VARIABLES.len());
+    for (vr, (v, el)) in VARIABLES.iter().zip(&svs).enumerate() {
+        assert_eq!(attr(el, "name"), Some(v.name));
+        assert_eq!(attr(el, "valueReference"), Some(vr.to_string().as_str()));
+        let start = attr(el, "start");
+        assert_eq!(start.map(str::to_owned), start_value(v, &d), "{}", v.name);
+        if let Some(s) = start {
+            if let Access::State(i) = v.access {
+                assert_eq!(s.parse::<f64>().unwrap().to_bits(), d.x[i].to_bits());
+            }
+            if let Access::Param { get, .. } = v.access {
+                assert_eq!(
+                    s.parse::<f64>().unwrap(),
+                    get(&RobotParams::default()),
+                    "{}",
+                    v.name
+                );
+            }
+        }
+        assert!(
+            attr(el, "description").is_some_and(|s| !s.is_empty()),
+            "{}",
+            v.name
+        );
+    }
+    // The states start at the model's default state.
+    let robot = Robot::new(RobotParams::default()).unwrap();
+    let x0 = robot.default_state().unwrap();
+    assert!(x0[idx::R_A] > 0.0);
+    assert_eq!(d.x, x0);
+    let tol = format!("tolerance=\"{:?}\"", DEFAULT_EXPERIMENT.tolerance);
+    assert!(xml.contains(&tol));
+}
+
+#[test]
+fn model_structure_is_consistent() {
+    let xml = generated();
+    let ms = &xml[xml.find("<ModelStructure>").unwrap()..];
+    let section = |tag: &str| {
+        let a = ms.find(&format!("<{tag}>")).unwrap();
+        let b = ms.find(&format!("</{tag}>")).unwrap();
+        ms[a..b].matches("<Unknown").count()
+    };
+    let n_outputs = VARIABLES
+        .iter()
+        .filter(|v| matches!(v.access, Access::State(_) | Access::Output { .. }))
+        .count();
+    assert_eq!(section("Outputs"), n_outputs);
+    assert_eq!(section("Derivatives"), NX);
+    // Derivative indices point at the states, in state order.
+    let svs = scalar_variables(&xml);
+    for el in &svs {
+        if let Some(d) = attr(el, "derivative") {
+            let target = svs[d.parse::<usize>().unwrap() - 1];
+            let name = attr(el, "name").unwrap();
+            assert_eq!(format!("der({})", attr(target, "name").unwrap()), name);
+        }
+    }
+    // Single spaces, no empty kinds, as many kinds as dependencies.
+    for line in ms.lines().filter(|l| l.contains("dependencies=")) {
+        let deps = attr(line, "dependencies").unwrap();
+        assert!(
+            !deps.contains("  ") && !deps.starts_with(' ') && !deps.ends_with(' '),
+            "{line}"
+        );
+        let kinds = attr(line, "dependenciesKind").unwrap_or("");
+        assert_eq!(deps.split(' ').count(), kinds.split(' ').count(), "{line}");
+    }
+    // der(x) = v cos(Phi): depends on Phi and v only.
+    let der_x = ms
+        .lines()
+        .find(|l| {
+            attr(l, "index")
+                == Some(
+                    &(VARIABLES.iter().position(|v| v.name == "der(x)").unwrap() + 1).to_string(),
+                )
+        })
+        .unwrap();
+    let idx_of = |n: &str| (VARIABLES.iter().position(|v| v.name == n).unwrap() + 1).to_string();
+    assert_eq!(
+        attr(der_x, "dependencies").unwrap(),
+        format!("{} {}", idx_of("Phi"), idx_of("v"))
+    );
+    // der(v) depends on the torques (torque mode) and on v_ref (speed mode).
+    let der_v = ms
+        .lines()
+        .find(|l| attr(l, "index") == Some(&idx_of("der(v)")))
+        .unwrap();
+    let deps: Vec<&str> = attr(der_v, "dependencies").unwrap().split(' ').collect();
+    for n in ["tau_A", "tau_B", "v_ref", "R_A", "v"] {
+        assert!(
+            deps.contains(&idx_of(n).as_str()),
+            "der(v) must depend on {n}"
+        );
+    }
+    assert!(!deps.contains(&idx_of("x").as_str()));
+}
+
+#[test]
+fn the_fmi_crate_parses_the_xml() {
+    use std::str::FromStr;
+    let xml = generated();
+    let md = fmi::schema::fmi2::Fmi2ModelDescription::from_str(&xml).expect("fmi-schema parses it");
+    assert_eq!(md.guid, GUID);
+    assert_eq!(md.num_states(), NX);
+    assert_eq!(md.model_variables.variables.len(), VARIABLES.len());
+}
