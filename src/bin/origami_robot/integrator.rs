@@ -1,0 +1,402 @@
+//! Dormand–Prince 5(4) with error control (Dormand & Prince, J. Comput. Appl. Math. 6, 1980;
+//! step-size rule of Hairer, Nørsett & Wanner, "Solving ODEs I", §II.4).
+//!
+//! The method advances with the 5th-order solution and estimates the error with the embedded
+//! 4th-order one. The last stage is evaluated at the new point, so it is the first stage of the
+//! next step (FSAL), and after every accepted step the system was last evaluated exactly at
+//! the accepted state: an FMU's CompletedIntegratorStep and GetReal see that state.
+//!
+//! A system may refuse a point (`Eval::Discard`, e.g. fmi2Discard for a radius outside the
+//! origami domain): the step is retried 4 times shorter.
+
+/// Why an evaluation failed.
+#[derive(Debug, Clone)]
+pub enum EvalError {
+    /// The point is not acceptable; retry with a smaller step.
+    Discard(String),
+    /// Stop integrating.
+    Fatal(String),
+}
+
+/// An ODE x' = f(t, x), with a hook after each accepted step.
+pub trait System {
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), EvalError>;
+    /// Called after each accepted step, with the system last evaluated at (t, x).
+    fn accepted(&mut self, _t: f64, _x: &[f64]) -> Result<(), EvalError> {
+        Ok(())
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Options {
+    pub rtol: f64,
+    pub atol: f64,
+    /// First trial step [s].
+    pub h_init: f64,
+    pub h_min: f64,
+    pub h_max: f64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            rtol: 1e-8,
+            atol: 1e-10,
+            h_init: 1e-4,
+            h_min: 1e-14,
+            h_max: f64::INFINITY,
+        }
+    }
+}
+
+/// Counts of the work done.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Stats {
+    pub evaluations: u64,
+    pub accepted: u64,
+    pub rejected: u64,
+    pub discarded: u64,
+}
+
+#[derive(Debug, Clone)]
+pub enum IntegrationError {
+    StepSizeUnderflow {
+        t: f64,
+        h: f64,
+        last_discard: Option<String>,
+    },
+    Fatal {
+        t: f64,
+        message: String,
+    },
+}
+
+impl std::fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            IntegrationError::StepSizeUnderflow { t, h, last_discard } => {
+                write!(f, "step size underflow at t = {t} (h = {h:e})")?;
+                if let Some(why) = last_discard {
+                    write!(f, "; last discard: {why}")?;
+                }
+                Ok(())
+            }
+            IntegrationError::Fatal { t, message } => write!(f, "at t = {t}: {message}"),
+        }
+    }
+}
+
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    // The 5th-order weights (the last stage is evaluated at the new point).
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// 5th-order weights minus 4th-order weights (the error estimate).
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+pub struct Dopri5 {
+    pub options: Options,
+    pub stats: Stats,
+    /// The step to try next.
+    h: f64,
+    k: [Vec<f64>; 7],
+    stage: Vec<f64>,
+    x_new: Vec<f64>,
+    /// `k[0]` holds f(t, x) at the current point.
+    fsal: bool,
+}
+
+impl Dopri5 {
+    pub fn new(nx: usize, options: Options) -> Dopri5 {
+        Dopri5 {
+            options,
+            stats: Stats::default(),
+            h: options.h_init,
+            k: std::array::from_fn(|_| vec![0.0; nx]),
+            stage: vec![0.0; nx],
+            x_new: vec![0.0; nx],
+            fsal: false,
+        }
+    }
+
+    /// Forget f(t, x) (call when the system changed discontinuously).
+    #[allow(dead_code)]
+    pub fn reset(&mut self) {
+        self.fsal = false;
+    }
+
+    /// Integrate from (t, x) to exactly t_end, updating both.
+    pub fn integrate_to<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        x: &mut [f64],
+        t_end: f64,
+    ) -> Result<(), IntegrationError> {
+        let o = self.options;
+        let mut last_discard = None;
+        let mut just_rejected = false;
+        if !self.fsal {
+            self.eval(sys, *t, x, 0)
+                .map_err(|e| fatal_or_discard_at_start(*t, e))?;
+            self.fsal = true;
+        }
+        while *t < t_end {
+            let remaining = t_end - *t;
+            let mut h = self.h.min(o.h_max);
+            // Land exactly on t_end, and avoid leaving a sliver.
+            let last = h >= remaining * (1.0 - 1e-12) || remaining - h < 1e-3 * h;
+            if last {
+                h = remaining;
+            }
+            if h < o.h_min {
+                return Err(IntegrationError::StepSizeUnderflow {
+                    t: *t,
+                    h,
+                    last_discard,
+                });
+            }
+            match self.try_step(sys, *t, x, h) {
+                Ok(err) if err <= 1.0 => {
+                    let t_new = if last { t_end } else { *t + h };
+                    x.copy_from_slice(&self.x_new);
+                    self.k.swap(0, 6);
+                    *t = t_new;
+                    self.stats.accepted += 1;
+                    sys.accepted(t_new, x)
+                        .map_err(|e| IntegrationError::Fatal {
+                            t: t_new,
+                            message: eval_message(e),
+                        })?;
+                    let fac = if err == 0.0 {
+                        5.0
+                    } else {
+                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                    };
+                    let fac = if just_rejected { fac.min(1.0) } else { fac };
+                    just_rejected = false;
+                    // Keep the controller's step, not one clipped to the output grid.
+                    if !last || h * fac > self.h {
+                        self.h = h * fac;
+                    }
+                }
+                Ok(err) => {
+                    self.stats.rejected += 1;
+                    let fac = if err.is_finite() {
+                        (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                    } else {
+                        0.1
+                    };
+                    self.h = h * fac;
+                    just_rejected = true;
+                }
+                Err(EvalError::Discard(why)) => {
+                    self.stats.discarded += 1;
+                    self.h = h * 0.25;
+                    last_discard = Some(why);
+                    just_rejected = true;
+                }
+                Err(EvalError::Fatal(message)) => {
+                    return Err(IntegrationError::Fatal { t: *t, message });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn eval<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        k: usize,
+    ) -> Result<(), EvalError> {
+        self.stats.evaluations += 1;
+        sys.derivatives(t, x, &mut self.k[k])?;
+        if self.k[k].iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(EvalError::Discard(format!(
+                "non-finite derivative at t = {t}"
+            )))
+        }
+    }
+
+    /// One trial step of length h from (t, x); returns the scaled error norm.
+    // Indices read better than zipped iterators over x, k[j], stage and x_new together.
+    #[allow(clippy::needless_range_loop)]
+    fn try_step<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        h: f64,
+    ) -> Result<f64, EvalError> {
+        for s in 1..7 {
+            for i in 0..x.len() {
+                let mut acc = 0.0;
+                for (j, a) in A[s][..s].iter().enumerate() {
+                    acc += a * self.k[j][i];
+                }
+                self.stage[i] = x[i] + h * acc;
+            }
+            if s == 6 {
+                self.x_new.copy_from_slice(&self.stage);
+            }
+            let stage = std::mem::take(&mut self.stage);
+            let r = self.eval(sys, t + C[s] * h, &stage, s);
+            self.stage = stage;
+            r?;
+        }
+        let o = &self.options;
+        let mut sum = 0.0;
+        for i in 0..x.len() {
+            let mut e = 0.0;
+            for (j, ej) in E.iter().enumerate() {
+                e += ej * self.k[j][i];
+            }
+            let scale = o.atol + o.rtol * x[i].abs().max(self.x_new[i].abs());
+            let r = h * e / scale;
+            sum += r * r;
+        }
+        let err = (sum / x.len().max(1) as f64).sqrt();
+        Ok(if err.is_finite() { err } else { f64::INFINITY })
+    }
+}
+
+fn eval_message(e: EvalError) -> String {
+    match e {
+        EvalError::Discard(m) | EvalError::Fatal(m) => m,
+    }
+}
+
+fn fatal_or_discard_at_start(t: f64, e: EvalError) -> IntegrationError {
+    IntegrationError::Fatal {
+        t,
+        message: format!("the initial point is not acceptable: {}", eval_message(e)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// x'' = -x as a first-order system; exact solution (cos t, -sin t).
+    struct Oscillator {
+        /// Discard every stage further than this from the last accepted time.
+        max_reach: f64,
+        t_accepted: f64,
+    }
+
+    impl System for Oscillator {
+        fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), EvalError> {
+            if t - self.t_accepted > self.max_reach {
+                return Err(EvalError::Discard("too far".into()));
+            }
+            dx[0] = x[1];
+            dx[1] = -x[0];
+            Ok(())
+        }
+        fn accepted(&mut self, t: f64, _x: &[f64]) -> Result<(), EvalError> {
+            self.t_accepted = t;
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn oscillator_to_tolerance_on_an_output_grid() {
+        let mut sys = Oscillator {
+            max_reach: f64::INFINITY,
+            t_accepted: 0.0,
+        };
+        let mut ig = Dopri5::new(2, Options::default());
+        let (mut t, mut x) = (0.0, [1.0, 0.0]);
+        for n in 1..=100 {
+            ig.integrate_to(&mut sys, &mut t, &mut x, 0.1 * n as f64)
+                .unwrap();
+            assert_eq!(t, 0.1 * n as f64);
+            assert!((x[0] - t.cos()).abs() < 1e-7, "t = {t}: {}", x[0] - t.cos());
+            assert!((x[1] + t.sin()).abs() < 1e-7);
+        }
+        assert_eq!(ig.stats.discarded, 0);
+        assert!(ig.stats.accepted < 2000, "{:?}", ig.stats);
+    }
+
+    #[test]
+    fn discards_shrink_the_step() {
+        let mut sys = Oscillator {
+            max_reach: 0.01,
+            t_accepted: 0.0,
+        };
+        let mut ig = Dopri5::new(
+            2,
+            Options {
+                h_init: 0.5,
+                ..Options::default()
+            },
+        );
+        let (mut t, mut x) = (0.0, [1.0, 0.0]);
+        ig.integrate_to(&mut sys, &mut t, &mut x, 1.0).unwrap();
+        assert!(ig.stats.discarded > 0);
+        assert!((x[0] - 1.0f64.cos()).abs() < 1e-7);
+    }
+
+    #[test]
+    fn a_system_that_always_discards_underflows() {
+        struct Never;
+        impl System for Never {
+            fn derivatives(&mut self, t: f64, _x: &[f64], dx: &mut [f64]) -> Result<(), EvalError> {
+                dx[0] = 1.0;
+                if t > 0.0 {
+                    Err(EvalError::Discard("never".into()))
+                } else {
+                    Ok(())
+                }
+            }
+        }
+        let mut ig = Dopri5::new(1, Options::default());
+        let (mut t, mut x) = (0.0, [0.0]);
+        let e = ig
+            .integrate_to(&mut Never, &mut t, &mut x, 1.0)
+            .unwrap_err();
+        assert!(
+            matches!(e, IntegrationError::StepSizeUnderflow { .. }),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,253 @@
+//! Scenario files: a small subset of TOML, parsed here without a dependency.
+//!
+//! Accepted: `# comments`, `[section]` headers, and `key = value` lines where value is a number,
+//! a "string", or a one-line array of numbers `[1, 2.5, 3e2]`. Sections:
+//! * top level: `name` (string), `stop_time`, `output_interval` [s], `rtol`, `atol`;
+//! * `[parameters]`: Integer variables of the FMU set before initialization (e.g. `drive_mode`);
+//! * `[start]`: Real start values set before initialization (e.g. `v = 2.0`);
+//! * `[inputs]`: constant Real inputs (e.g. `v_ref = 2.0`);
+//! * `[profile]`: `time = [...]` and, for any Real input, an array of the same length: the
+//!   input follows the piecewise-linear curve through those points (held constant outside).
+use std::collections::BTreeMap;
+use std::path::Path;
+
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub name: String,
+    pub stop_time: f64,
+    pub output_interval: f64,
+    pub rtol: f64,
+    pub atol: f64,
+    pub parameters: Vec<(String, i32)>,
+    pub start: Vec<(String, f64)>,
+    pub inputs: Vec<(String, f64)>,
+    /// Breakpoint times of the profile (strictly increasing).
+    pub profile_time: Vec<f64>,
+    /// Profiled inputs: name and values at `profile_time`.
+    pub profile: Vec<(String, Vec<f64>)>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Value {
+    Number(f64),
+    Text(String),
+    Array(Vec<f64>),
+}
+
+fn parse_number(s: &str, line: usize) -> Result<f64, String> {
+    let s = s.trim().replace('_', "");
+    let v: f64 = s
+        .parse()
+        .map_err(|_| format!("line {line}: {s:?} is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("line {line}: {s:?} is not finite"))
+    }
+}
+
+fn parse_value(s: &str, line: usize) -> Result<Value, String> {
+    let s = s.trim();
+    if let Some(body) = s.strip_prefix('"') {
+        let text = body
+            .strip_suffix('"')
+            .ok_or_else(|| format!("line {line}: unterminated string"))?;
+        return Ok(Value::Text(text.to_string()));
+    }
+    if let Some(body) = s.strip_prefix('[') {
+        let body = body
+            .strip_suffix(']')
+            .ok_or_else(|| format!("line {line}: arrays must open and close on one line"))?;
+        let items = body
+            .split(',')
+            .map(str::trim)
+            .filter(|t| !t.is_empty())
+            .map(|t| parse_number(t, line))
+            .collect::<Result<Vec<_>, _>>()?;
+        return Ok(Value::Array(items));
+    }
+    parse_number(s, line).map(Value::Number)
+}
+
+/// Strip a `#` comment that is not inside a string.
+fn strip_comment(line: &str) -> &str {
+    let mut in_string = false;
+    for (i, c) in line.char_indices() {
+        match c {
+            '"' => in_string = !in_string,
+            '#' if !in_string => return &line[..i],
+            _ => {}
+        }
+    }
+    line
+}
+
+impl Scenario {
+    pub fn load(path: &Path) -> Result<Scenario, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        Scenario::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    pub fn parse(text: &str) -> Result<Scenario, String> {
+        let mut tables: BTreeMap<String, Vec<(String, Value, usize)>> = BTreeMap::new();
+        let mut section = String::new();
+        for (i, raw) in text.lines().enumerate() {
+            let line_no = i + 1;
+            let line = strip_comment(raw).trim();
+            if line.is_empty() {
+                continue;
+            }
+            if let Some(name) = line.strip_prefix('[') {
+                let name = name
+                    .strip_suffix(']')
+                    .ok_or_else(|| format!("line {line_no}: bad section header"))?;
+                section = name.trim().to_string();
+                continue;
+            }
+            let (key, value) = line
+                .split_once('=')
+                .ok_or_else(|| format!("line {line_no}: expected key = value"))?;
+            let entries = tables.entry(section.clone()).or_default();
+            let key = key.trim().to_string();
+            if entries.iter().any(|(k, _, _)| *k == key) {
+                return Err(format!("line {line_no}: {key} given twice"));
+            }
+            entries.push((key, parse_value(value, line_no)?, line_no));
+        }
+
+        let mut sc = Scenario {
+            name: "scenario".into(),
+            stop_time: 0.0,
+            output_interval: 0.01,
+            rtol: 1e-8,
+            atol: 1e-10,
+            parameters: Vec::new(),
+            start: Vec::new(),
+            inputs: Vec::new(),
+            profile_time: Vec::new(),
+            profile: Vec::new(),
+        };
+        let number = |v: &Value, key: &str, line: usize| match v {
+            Value::Number(x) => Ok(*x),
+            _ => Err(format!("line {line}: {key} must be a number")),
+        };
+        for (section, entries) in tables {
+            for (key, value, line) in entries {
+                match (section.as_str(), key.as_str()) {
+                    ("", "name") => match value {
+                        Value::Text(t) => sc.name = t,
+                        _ => return Err(format!("line {line}: name must be a string")),
+                    },
+                    ("", "stop_time") => sc.stop_time = number(&value, &key, line)?,
+                    ("", "output_interval") => sc.output_interval = number(&value, &key, line)?,
+                    ("", "rtol") => sc.rtol = number(&value, &key, line)?,
+                    ("", "atol") => sc.atol = number(&value, &key, line)?,
+                    ("parameters", _) => {
+                        let x = number(&value, &key, line)?;
+                        if x.fract() != 0.0 || x.abs() > i32::MAX as f64 {
+                            return Err(format!("line {line}: {key} must be an integer"));
+                        }
+                        sc.parameters.push((key, x as i32));
+                    }
+                    ("start", _) => sc.start.push((key.clone(), number(&value, &key, line)?)),
+                    ("inputs", _) => sc.inputs.push((key.clone(), number(&value, &key, line)?)),
+                    ("profile", "time") => match value {
+                        Value::Array(a) => sc.profile_time = a,
+                        _ => return Err(format!("line {line}: profile time must be an array")),
+                    },
+                    ("profile", _) => match value {
+                        Value::Array(a) => sc.profile.push((key, a)),
+                        _ => return Err(format!("line {line}: profile {key} must be an array")),
+                    },
+                    (s, k) => return Err(format!("line {line}: unknown key {k:?} in [{s}]")),
+                }
+            }
+        }
+        sc.validate()?;
+        Ok(sc)
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        if self.stop_time <= 0.0 {
+            return Err("stop_time must be > 0".into());
+        }
+        if self.output_interval <= 0.0 || self.output_interval > self.stop_time {
+            return Err("output_interval must be in (0, stop_time]".into());
+        }
+        if !(self.rtol > 0.0 && self.atol > 0.0) {
+            return Err("rtol and atol must be > 0".into());
+        }
+        if !self.profile.is_empty() && self.profile_time.is_empty() {
+            return Err("[profile] needs a time array".into());
+        }
+        if self.profile_time.windows(2).any(|w| w[1] <= w[0]) {
+            return Err("profile time must be strictly increasing".into());
+        }
+        for (name, values) in &self.profile {
+            if values.len() != self.profile_time.len() {
+                return Err(format!(
+                    "profile {name} has {} values for {} times",
+                    values.len(),
+                    self.profile_time.len()
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Value of every profiled input at time t (piecewise linear, constant outside).
+    pub fn profile_at(&self, t: f64, out: &mut [f64]) {
+        let ts = &self.profile_time;
+        for ((_, values), o) in self.profile.iter().zip(out.iter_mut()) {
+            *o = if t <= ts[0] {
+                values[0]
+            } else if t >= ts[ts.len() - 1] {
+                values[ts.len() - 1]
+            } else {
+                // First breakpoint strictly after t.
+                let k = ts.partition_point(|&tk| tk <= t);
+                let (t0, t1) = (ts[k - 1], ts[k]);
+                let (v0, v1) = (values[k - 1], values[k]);
+                v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+            };
+        }
+    }
+
+    /// The first profile breakpoint strictly after t (the integrator must not step across a kink).
+    pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
+        self.profile_time.iter().copied().find(|&tk| tk > t)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_and_interpolates() {
+        let sc = Scenario::parse(
+            "name = \"t # not a comment\"\nstop_time = 4 # s\n[parameters]\ndrive_mode = 2\n\
+             [start]\nv = 2.0\n[profile]\ntime = [0, 1, 2]\nT_A = [288, 360, 360]\n",
+        )
+        .unwrap();
+        assert_eq!(sc.name, "t # not a comment");
+        assert_eq!(sc.parameters, vec![("drive_mode".to_string(), 2)]);
+        assert_eq!(sc.start, vec![("v".to_string(), 2.0)]);
+        let mut u = [0.0];
+        sc.profile_at(0.5, &mut u);
+        assert_eq!(u[0], 324.0);
+        sc.profile_at(3.0, &mut u);
+        assert_eq!(u[0], 360.0);
+        assert_eq!(sc.next_breakpoint(1.0), Some(2.0));
+        assert_eq!(sc.next_breakpoint(2.0), None);
+    }
+
+    #[test]
+    fn rejects_bad_files() {
+        assert!(Scenario::parse("stop_time = -1\n").is_err());
+        assert!(Scenario::parse("stop_time = 1\n[profile]\ntime = [0, 1]\nT_A = [1]\n").is_err());
+        assert!(Scenario::parse("stop_time = 1\nwhat = 3\n").is_err());
+        assert!(Scenario::parse("stop_time = 1\nstop_time = 2\n").is_err());
+    }
+}

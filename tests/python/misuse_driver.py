@@ -1,0 +1,253 @@
+"""Calls the FMU's shared library through ctypes in ways the FMI 2.0 standard forbids or that
+an importer gets wrong, and prints what came back as one JSON line on stdout.
+
+Run by test_misuse.py in a subprocess, so that a crash of the FMU (a segfault, an abort from a
+Rust panic crossing the C ABI) fails the test instead of killing pytest:
+
+    python misuse_driver.py CASE SHARED_LIBRARY GUID RESOURCE_URI VR_JSON
+
+VR_JSON maps variable names to value references (read from modelDescription.xml by the test).
+The logger is fmpy's native proxy, a real printf-style formatter (vsnprintf), so a message
+whose format string carried an unescaped `%s` or `%n` would read or write through garbage.
+"""
+
+import ctypes
+import json
+import math
+import sys
+from ctypes import POINTER, byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
+
+from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2EventInfo
+from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE
+from fmpy.logging import addLoggerProxy
+
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
+MODEL_EXCHANGE = 0
+
+messages = []
+
+
+def _logger(env, instance_name, status, category, message):
+    messages.append(
+        {
+            "instance": (instance_name or b"").decode(errors="replace"),
+            "status": status,
+            "category": (category or b"").decode(errors="replace"),
+            "message": (message or b"").decode(errors="replace"),
+        }
+    )
+
+
+_libc = ctypes.CDLL(None)
+_libc.calloc.restype = c_void_p
+_libc.calloc.argtypes = [c_size_t, c_size_t]
+_libc.free.argtypes = [c_void_p]
+
+
+def callbacks():
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(_logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_libc.calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(_libc.free)
+    # stepFinished and componentEnvironment stay NULL (a fresh Structure is zeroed).
+    # Replace the logger with fmpy's C proxy, which formats the variadic arguments with
+    # vsnprintf and then calls _logger with the finished text.
+    addLoggerProxy(byref(cb))
+    return cb
+
+
+class Fmu:
+    def __init__(self, path, guid, uri):
+        self.lib = ctypes.CDLL(path)
+        self.guid = guid.encode()
+        self.uri = uri.encode()
+        self.cb = callbacks()  # kept alive as long as the instances
+        L = self.lib
+        L.fmi2Instantiate.restype = c_void_p
+        L.fmi2Instantiate.argtypes = [c_char_p, c_int, c_char_p, c_char_p, c_void_p, c_int, c_int]
+        L.fmi2FreeInstance.restype = None
+        L.fmi2FreeInstance.argtypes = [c_void_p]
+        L.fmi2SetupExperiment.argtypes = [c_void_p, c_int, c_double, c_double, c_int, c_double]
+        for name in ("fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
+                     "fmi2EnterContinuousTimeMode", "fmi2EnterEventMode", "fmi2Terminate", "fmi2Reset"):
+            getattr(L, name).argtypes = [c_void_p]
+        L.fmi2NewDiscreteStates.argtypes = [c_void_p, POINTER(fmi2EventInfo)]
+        L.fmi2SetTime.argtypes = [c_void_p, c_double]
+        for name in ("fmi2GetReal", "fmi2SetReal"):
+            getattr(L, name).argtypes = [c_void_p, c_void_p, c_size_t, c_void_p]
+        for name in ("fmi2GetInteger", "fmi2SetInteger", "fmi2GetBoolean", "fmi2SetBoolean",
+                     "fmi2GetString", "fmi2SetString"):
+            getattr(L, name).argtypes = [c_void_p, c_void_p, c_size_t, c_void_p]
+        for name in ("fmi2SetContinuousStates", "fmi2GetContinuousStates", "fmi2GetDerivatives",
+                     "fmi2GetEventIndicators", "fmi2GetNominalsOfContinuousStates"):
+            getattr(L, name).argtypes = [c_void_p, c_void_p, c_size_t]
+        L.fmi2CompletedIntegratorStep.argtypes = [c_void_p, c_int, c_void_p, c_void_p]
+
+    def instantiate(self, name=b"misuse", guid=None, uri=None, logging_on=1):
+        return self.lib.fmi2Instantiate(
+            name, MODEL_EXCHANGE, self.guid if guid is None else guid,
+            self.uri if uri is None else uri, ctypes.addressof(self.cb), 0, logging_on)
+
+    def to_continuous_time(self, c):
+        L = self.lib
+        assert L.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
+        assert L.fmi2EnterInitializationMode(c) == OK
+        assert L.fmi2ExitInitializationMode(c) == OK
+        info = fmi2EventInfo()
+        info.newDiscreteStatesNeeded = 1
+        while info.newDiscreteStatesNeeded:
+            assert L.fmi2NewDiscreteStates(c, byref(info)) == OK
+        assert L.fmi2EnterContinuousTimeMode(c) == OK
+
+
+def reals(*v):
+    return (c_double * len(v))(*v)
+
+
+def vrs(*v):
+    return (c_uint * len(v))(*v)
+
+
+def case_wrong_guid(f, vr):
+    out = {}
+    c = f.instantiate(guid=b"{00000000-0000-0000-0000-000000000000}")
+    out["wrong_guid_is_null"] = c is None
+    c = f.instantiate(guid=None)
+    out["right_guid_not_null"] = c is not None
+    if c:
+        f.lib.fmi2FreeInstance(c)
+    c = f.lib.fmi2Instantiate(b"x", MODEL_EXCHANGE, None, f.uri, ctypes.addressof(f.cb), 0, 1)
+    out["null_guid_is_null"] = c is None
+    c = f.lib.fmi2Instantiate(None, MODEL_EXCHANGE, f.guid, f.uri, ctypes.addressof(f.cb), 0, 1)
+    out["null_name_is_null"] = c is None
+    # NULL callbacks: refusing is fine, and so is an instance that then never calls them.
+    c = f.lib.fmi2Instantiate(b"x", MODEL_EXCHANGE, f.guid, f.uri, None, 0, 1)
+    out["null_callbacks_instance"] = c is not None
+    if c:
+        out["null_callbacks_bad_call"] = f.lib.fmi2SetTime(c, 0.0)
+        f.lib.fmi2FreeInstance(c)
+    c = f.lib.fmi2Instantiate(b"x", 1, f.guid, f.uri, ctypes.addressof(f.cb), 0, 1)
+    out["cosimulation_is_null"] = c is None
+    return out
+
+
+def case_call_order(f, vr):
+    L = f.lib
+    c = f.instantiate()
+    assert c
+    out = {
+        "set_time_before_init": L.fmi2SetTime(c, 0.0),
+        "get_real_in_instantiated": L.fmi2GetReal(c, vrs(vr["x"]), 1, reals(0.0)),
+        "get_derivatives_in_instantiated": L.fmi2GetDerivatives(c, reals(*[0.0] * 9), 9),
+        "exit_init_before_enter": L.fmi2ExitInitializationMode(c),
+    }
+    L.fmi2FreeInstance(c)
+    # A NULL component must not be dereferenced.
+    out["set_time_null_component"] = L.fmi2SetTime(None, 0.0)
+    out["get_real_null_component"] = L.fmi2GetReal(None, vrs(vr["x"]), 1, reals(0.0))
+    L.fmi2FreeInstance(None)
+    out["free_null_survived"] = True
+    return out
+
+
+def case_null_pointers(f, vr):
+    L = f.lib
+    c = f.instantiate()
+    assert c
+    f.to_continuous_time(c)
+    out = {
+        # nvr = 0 with NULL arrays is legal and does nothing.
+        "get_real_0": L.fmi2GetReal(c, None, 0, None),
+        "set_real_0": L.fmi2SetReal(c, None, 0, None),
+        "get_integer_0": L.fmi2GetInteger(c, None, 0, None),
+        "set_integer_0": L.fmi2SetInteger(c, None, 0, None),
+        "get_boolean_0": L.fmi2GetBoolean(c, None, 0, None),
+        "set_boolean_0": L.fmi2SetBoolean(c, None, 0, None),
+        "get_string_0": L.fmi2GetString(c, None, 0, None),
+        "set_string_0": L.fmi2SetString(c, None, 0, None),
+        "get_event_indicators_0": L.fmi2GetEventIndicators(c, None, 0),
+        # NULL arrays with a nonzero length are errors, not crashes.
+        "get_real_null_1": L.fmi2GetReal(c, None, 1, None),
+        "set_real_null_1": L.fmi2SetReal(c, None, 1, None),
+        "get_derivatives_null_9": L.fmi2GetDerivatives(c, None, 9),
+        "set_states_null_9": L.fmi2SetContinuousStates(c, None, 9),
+        "get_states_null_9": L.fmi2GetContinuousStates(c, None, 9),
+        # A wrong number of states is an error.
+        "get_derivatives_wrong_nx": L.fmi2GetDerivatives(c, reals(*[0.0] * 3), 3),
+        # An unknown value reference is an error.
+        "get_real_bad_vr": L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0)),
+    }
+    L.fmi2FreeInstance(c)
+    return out
+
+
+def case_percent_logger(f, vr):
+    L = f.lib
+    name = b"a%s%n%d"
+    out = {}
+    c = f.instantiate(name=name, guid=b"{%s%n%d%s%n}")
+    out["wrong_percent_guid_is_null"] = c is None
+    # A resource URI with invalid percent escapes: accepted or refused, but no crash.
+    c = f.instantiate(name=name, uri=b"file:///no/such/%s%n%d/resources")
+    out["bad_uri_instantiated"] = c is not None
+    if c:
+        L.fmi2FreeInstance(c)
+    c = f.instantiate(name=name)
+    out["instantiated"] = c is not None
+    if c:
+        out["set_time_before_init"] = L.fmi2SetTime(c, 0.0)
+        out["get_real_bad_vr"] = L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0))
+        L.fmi2FreeInstance(c)
+    return out
+
+
+def case_nan_input(f, vr):
+    L = f.lib
+    c = f.instantiate()
+    assert c
+    f.to_continuous_time(c)
+    out = {"set_nan": L.fmi2SetReal(c, vrs(vr["T_A"]), 1, reals(math.nan))}
+    value = reals(0.0)
+    out["get_real_after_nan"] = L.fmi2GetReal(c, vrs(vr["theta"]), 1, value)
+    out["theta_after_nan"] = value[0]
+    out["get_T_A_after_nan"] = L.fmi2GetReal(c, vrs(vr["T_A"]), 1, value)
+    out["T_A_after_nan"] = value[0]
+    out["get_derivatives_after_nan"] = L.fmi2GetDerivatives(c, reals(*[0.0] * 9), 9)
+    L.fmi2FreeInstance(c)
+    c = f.instantiate()
+    f.to_continuous_time(c)
+    out["set_inf_state"] = L.fmi2SetContinuousStates(c, reals(*([math.inf] * 9)), 9)
+    out["get_derivatives_after_inf"] = L.fmi2GetDerivatives(c, reals(*[0.0] * 9), 9)
+    L.fmi2FreeInstance(c)
+    return out
+
+
+def case_many_instances(f, vr):
+    L = f.lib
+    for _ in range(500):
+        c = f.instantiate(logging_on=0)
+        assert c
+        L.fmi2FreeInstance(c)
+    a, b = f.instantiate(name=b"a"), f.instantiate(name=b"b")
+    f.to_continuous_time(a)
+    f.to_continuous_time(b)
+    x = reals(0.0)
+    out = {"set_a": L.fmi2SetReal(a, vrs(vr["v_ref"]), 1, reals(1.0)), "get_b": L.fmi2GetReal(b, vrs(vr["v_ref"]), 1, x)}
+    out["b_v_ref"] = x[0]
+    L.fmi2FreeInstance(a)
+    L.fmi2FreeInstance(b)
+    return out
+
+
+CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
+
+
+def main():
+    case, path, guid, uri, vr_json = sys.argv[1:6]
+    f = Fmu(path, guid, uri)
+    result = CASES[case](f, json.loads(vr_json))
+    print(json.dumps({"result": result, "messages": messages}))
+
+
+if __name__ == "__main__":
+    main()
