@@ -241,13 +241,15 @@ mod tests {
         assert!(errs[1] < 1e-7 && errs[1] < errs[0] / 100.0, "{errs:?}");
     }
 
+    type Rhs1<'a> = dyn FnMut(f64, &[f64; 1], &mut [f64; 1]) -> Result<(), ()> + 'a;
+
     #[test]
     fn rk4_is_fourth_order() {
         let mut f = |_t: f64, y: &[f64; 1], d: &mut [f64; 1]| -> Result<(), ()> {
             d[0] = -y[0];
             Ok(())
         };
-        let run = |f: &mut dyn FnMut(f64, &[f64; 1], &mut [f64; 1]) -> Result<(), ()>, n: usize| {
+        let run = |f: &mut Rhs1, n: usize| {
             let h = 1.0 / n as f64;
             let mut y = [1.0];
             let mut g = |t: f64, y: &[f64; 1], d: &mut [f64; 1]| f(t, y, d);

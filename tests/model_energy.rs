@@ -17,10 +17,12 @@ fn tight() -> Tolerances {
 /// radial oscillation, yaw rate and forward speed that turns through Phi = +-pi/2 many times.
 #[test]
 fn energy_is_conserved_without_damping_or_forcing() {
-    let mut p = RobotParams::default();
-    p.xi = 0.0;
-    p.xi_w = 0.0;
-    let robot = Robot::new(p).unwrap();
+    let robot = Robot::new(RobotParams {
+        xi: 0.0,
+        xi_w: 0.0,
+        ..RobotParams::default()
+    })
+    .unwrap();
     for &(t_a, t_b) in &[(288.0, 288.0), (300.0, 335.0)] {
         let u = Inputs {
             t_a,
@@ -91,9 +93,11 @@ fn inputs_at(t: f64) -> (Inputs<f64>, [f64; 2]) {
 }
 
 fn power_balance(mode: DriveMode) {
-    let mut p = RobotParams::default();
-    p.drive_mode = mode;
-    let robot = Robot::new(p).unwrap();
+    let robot = Robot::new(RobotParams {
+        drive_mode: mode,
+        ..RobotParams::default()
+    })
+    .unwrap();
     let mut x0 = [0.0; NX + 5];
     let s0 = robot.default_state().unwrap();
     x0[..NX].copy_from_slice(&s0);

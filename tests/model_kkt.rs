@@ -4,9 +4,11 @@ use common::{random_inputs, random_state, Rng};
 use OrigamiRobot::model::{idx, DriveMode, Lagrange8, Robot, RobotParams, NX};
 
 fn compare(mode: DriveMode, seed: u64) -> f64 {
-    let mut p = RobotParams::default();
-    p.drive_mode = mode;
-    let robot = Robot::new(p).unwrap();
+    let robot = Robot::new(RobotParams {
+        drive_mode: mode,
+        ..RobotParams::default()
+    })
+    .unwrap();
     let kkt = Lagrange8::new(&robot);
     let mut rng = Rng(seed);
     let mut worst: f64 = 0.0;

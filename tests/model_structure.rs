@@ -9,9 +9,11 @@ use OrigamiRobot::model::{
 };
 
 fn robot(mode: DriveMode) -> Robot {
-    let mut p = RobotParams::default();
-    p.drive_mode = mode;
-    Robot::new(p).unwrap()
+    Robot::new(RobotParams {
+        drive_mode: mode,
+        ..RobotParams::default()
+    })
+    .unwrap()
 }
 
 #[test]
@@ -83,8 +85,10 @@ fn radii_outside_the_cell_range_are_errors_not_nans() {
             other => panic!("R_B = {bad}: {other:?}"),
         }
     }
-    let mut u = Inputs::default();
-    u.tau_a = f64::NAN;
+    let u = Inputs {
+        tau_a: f64::NAN,
+        ..Inputs::default()
+    };
     x = rb.default_state().unwrap();
     assert!(matches!(
         rb.derivatives(&x, &u, &mut dx),
@@ -103,9 +107,9 @@ fn constrained_mass_matrix_is_spd_over_the_whole_range() {
             let r_a = lo + (hi - lo) * (i as f64 + 0.5) / (n as f64 + 1.0);
             let r_b = lo + (hi - lo) * (j as f64 + 0.5) / (n as f64 + 1.0);
             let m = rb.mass_matrix(r_a, r_b);
-            for row in 0..4 {
-                for col in 0..4 {
-                    assert_eq!(m[row][col], m[col][row]);
+            for (row, line) in m.iter().enumerate() {
+                for (col, value) in line.iter().enumerate() {
+                    assert_eq!(*value, m[col][row]);
                 }
             }
             for b in [0, 2] {

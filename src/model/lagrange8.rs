@@ -8,7 +8,8 @@
 //! constraint rows are Table 1 as printed (with its sign conventions).
 use super::kinematics::roll_geometry;
 use super::math::{Real, Scalar};
-use super::robot::{idx, Inputs, Robot, StateVec};
+use super::robot::Robot;
+use super::state::{idx, Inputs, StateVec};
 use nalgebra::{DMatrix, DVector, SVector};
 use num_dual::{gradient, hessian, Dual};
 

@@ -16,84 +16,9 @@ use super::math::{Real, Scalar};
 use super::origami::CellGeometry;
 use super::params::{DriveMode, RobotParams};
 use super::sma::{BiasSpring, SmaSpring};
+use super::state::{idx, Inputs, StateVec, NX};
 use super::wheel::{Wheel, WheelInertia, WheelShape};
 use num_dual::Dual;
-
-/// Number of continuous states.
-pub const NX: usize = 9;
-
-/// Indices into the state vector.
-pub mod idx {
-    /// Position of H (midpoint of the two wheel contacts) [m].
-    pub const X: usize = 0;
-    pub const Y: usize = 1;
-    /// Yaw Phi [rad].
-    pub const PHI: usize = 2;
-    /// Wheel radii [m].
-    pub const R_A: usize = 3;
-    pub const R_B: usize = 4;
-    /// Forward speed of H [m/s].
-    pub const V: usize = 5;
-    /// Yaw rate [rad/s].
-    pub const PHI_DOT: usize = 6;
-    /// Radius rates [m/s].
-    pub const R_A_DOT: usize = 7;
-    pub const R_B_DOT: usize = 8;
-}
-
-/// The continuous state (x, y, Phi, R_A, R_B, v, Phi_dot, R_A_dot, R_B_dot).
-pub type StateVec<S> = [S; NX];
-
-/// Inputs of the model (SI units).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Inputs<S> {
-    /// SMA temperatures of wheels A (left) and B (right) [K].
-    pub t_a: S,
-    pub t_b: S,
-    /// Motor torques on the wheels (torque mode) [N.m].
-    pub tau_a: S,
-    pub tau_b: S,
-    /// Soil forces on the radius coordinates [N] (positive opens the wheel).
-    pub f_a: S,
-    pub f_b: S,
-    /// Forward-speed setpoint (speed mode) [m/s].
-    pub v_ref: S,
-}
-
-impl Default for Inputs<Real> {
-    fn default() -> Self {
-        Inputs {
-            t_a: 288.0,
-            t_b: 288.0,
-            tau_a: 0.0,
-            tau_b: 0.0,
-            f_a: 0.0,
-            f_b: 0.0,
-            v_ref: 2.0,
-        }
-    }
-}
-
-impl Inputs<Real> {
-    /// Reject NaN and infinities, naming the variable.
-    pub fn check(&self) -> Result<(), ModelError> {
-        let named = [
-            ("T_A", self.t_a),
-            ("T_B", self.t_b),
-            ("tau_A", self.tau_a),
-            ("tau_B", self.tau_b),
-            ("F_A", self.f_a),
-            ("F_B", self.f_b),
-            ("v_ref", self.v_ref),
-        ];
-        for (name, value) in named {
-            if !value.is_finite() {
-                return Err(ModelError::NonFinite { name, value });
-            }
-        }
-        Ok(())
-    }
-}
 
 /// Quantities computed along with the derivatives.
 #[derive(Debug, Clone, Copy)]
@@ -107,71 +32,13 @@ pub struct Derived<S> {
     pub roll: RollGeometry<S>,
 }
 
-/// Potential energy split by part [J].
-#[derive(Debug, Clone, Copy, Default)]
-pub struct PotentialParts {
-    pub sma_a: Real,
-    pub sma_b: Real,
-    pub bias_a: Real,
-    pub bias_b: Real,
-    pub gravity: Real,
-}
-
-impl PotentialParts {
-    pub fn total(&self) -> Real {
-        self.sma_a + self.sma_b + self.bias_a + self.bias_b + self.gravity
-    }
-}
-
-/// The terms of the power balance dE/dt = P_motor + P_soil + P_thermal - P_diss [W].
-#[derive(Debug, Clone, Copy, Default)]
-pub struct PowerBalance {
-    /// sum tau_i phi_i_dot.
-    pub motor: Real,
-    /// sum F_i R_i_dot.
-    pub soil: Real,
-    /// xi_w sum phi_i_dot^2 + xi sum R_i_dot^2 (>= 0).
-    pub dissipated: Real,
-    /// sum dE_SMA/dT_i T_i_dot (needs the temperature rates).
-    pub thermal: Real,
-}
-
-/// Outputs a user plots.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Outputs {
-    pub theta: Real,
-    pub omega_a: Real,
-    pub omega_b: Real,
-    pub tau_a: Real,
-    pub tau_b: Real,
-    pub e_kin: Real,
-    pub e_pot: Real,
-    pub potential: PotentialParts,
-    /// World positions of the wheel contacts on the floor [m].
-    pub contact_a: [Real; 2],
-    pub contact_b: [Real; 2],
-    /// World position of the axle midpoint G [m].
-    pub g: [Real; 3],
-    /// Half-track w [m].
-    pub half_track: Real,
-    /// SMA lengths L1 and bias-spring half-lengths L2 [m].
-    pub l1_a: Real,
-    pub l1_b: Real,
-    pub l2_a: Real,
-    pub l2_b: Real,
-    /// Input power of the motors and the soil, dissipated power [W].
-    pub p_motor: Real,
-    pub p_soil: Real,
-    pub p_diss: Real,
-}
-
 /// Reduced mass matrix (two 2x2 blocks) and the geometric terms evaluated with it.
 #[derive(Debug, Clone, Copy)]
-struct Blocks<E> {
+pub(super) struct Blocks<E> {
     /// (v, Phi_dot) block m11, m12, m22.
-    m: [E; 3],
+    pub(super) m: [E; 3],
     /// (R_A_dot, R_B_dot) block n11, n12, n22.
-    n: [E; 3],
+    pub(super) n: [E; 3],
     sigma: E,
     /// S_Omega components along phi_A and phi_B: -w/R_A and +w/R_B.
     g_a: E,
@@ -182,11 +49,11 @@ struct Blocks<E> {
 /// The robot model with everything that depends only on parameters precomputed.
 #[derive(Debug, Clone, Copy)]
 pub struct Robot {
-    p: RobotParams,
-    wheel: Wheel,
-    m_t: Real,
+    pub(super) p: RobotParams,
+    pub(super) wheel: Wheel,
+    pub(super) m_t: Real,
     /// Chassis principal moments about x2, y2 (axle), z2 [kg.m^2].
-    j: [Real; 3],
+    pub(super) j: [Real; 3],
 }
 
 impl Robot {
@@ -242,7 +109,7 @@ impl Robot {
     /// Reduced mass matrix and geometry, generic so that it can be differentiated in R.
     #[inline]
     #[allow(clippy::too_many_arguments)]
-    fn blocks<E: Scalar>(
+    pub(super) fn blocks<E: Scalar>(
         &self,
         r_a: E,
         r_b: E,
@@ -473,157 +340,5 @@ impl Robot {
             [0.0, 0.0, b.n[0], b.n[1]],
             [0.0, 0.0, b.n[1], b.n[2]],
         ]
-    }
-
-    /// Kinetic energy nu' M nu / 2 [J].
-    pub fn kinetic_energy(&self, x: &StateVec<Real>) -> Real {
-        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
-        let wa = self.wheel.shape(r_a, self.p.sma.t_m);
-        let wb = self.wheel.shape(r_b, self.p.sma.t_m);
-        let b = self.blocks(r_a, r_b, &wa.inertia, &wb.inertia);
-        let (v, om, ra, rb) = (x[idx::V], x[idx::PHI_DOT], x[idx::R_A_DOT], x[idx::R_B_DOT]);
-        0.5 * (b.m[0] * v * v + 2.0 * b.m[1] * v * om + b.m[2] * om * om)
-            + 0.5 * (b.n[0] * ra * ra + 2.0 * b.n[1] * ra * rb + b.n[2] * rb * rb)
-    }
-
-    /// Potential energy by part (Eq. 26) at temperatures T_A, T_B [J].
-    pub fn potential_parts(&self, x: &StateVec<Real>, t_a: Real, t_b: Real) -> PotentialParts {
-        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
-        let wa = self.wheel.shape(r_a, t_a);
-        let wb = self.wheel.shape(r_b, t_b);
-        let rg = roll_geometry(r_a, r_b, self.p.chassis.d);
-        PotentialParts {
-            sma_a: wa.e_sma,
-            sma_b: wb.e_sma,
-            bias_a: wa.e_bias,
-            bias_b: wb.e_bias,
-            gravity: self.m_t * self.p.g * rg.h,
-        }
-    }
-
-    /// Total mechanical energy E = T + V [J].
-    pub fn energy(&self, x: &StateVec<Real>, t_a: Real, t_b: Real) -> Real {
-        self.kinetic_energy(x) + self.potential_parts(x, t_a, t_b).total()
-    }
-
-    /// Terms of the power balance for given torques and temperature rates.
-    pub fn power_balance(
-        &self,
-        x: &StateVec<Real>,
-        u: &Inputs<Real>,
-        tau: [Real; 2],
-        t_rate: [Real; 2],
-    ) -> PowerBalance {
-        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
-        let (v, om, ra, rb) = (x[idx::V], x[idx::PHI_DOT], x[idx::R_A_DOT], x[idx::R_B_DOT]);
-        let w = roll_geometry(r_a, r_b, self.p.chassis.d).w;
-        let oa = (v - w * om) / r_a;
-        let ob = (v + w * om) / r_b;
-        let wa = self.wheel.shape(r_a, u.t_a);
-        let wb = self.wheel.shape(r_b, u.t_b);
-        PowerBalance {
-            motor: tau[0] * oa + tau[1] * ob,
-            soil: u.f_a * ra + u.f_b * rb,
-            dissipated: self.p.xi_w * (oa * oa + ob * ob) + self.p.xi * (ra * ra + rb * rb),
-            thermal: wa.e_sma_t * t_rate[0] + wb.e_sma_t * t_rate[1],
-        }
-    }
-
-    /// Everything a user plots, at one state (runs the derivatives for the applied torques).
-    pub fn outputs(&self, x: &StateVec<Real>, u: &Inputs<Real>) -> Result<Outputs, ModelError> {
-        let mut dx = [0.0; NX];
-        let d = self.derivatives(x, u, &mut dx)?;
-        let pot = self.potential_parts(x, u.t_a, u.t_b);
-        let pb = self.power_balance(x, u, [d.tau_a, d.tau_b], [0.0, 0.0]);
-        let (sphi, cphi) = x[idx::PHI].sin_cos();
-        let (px, py) = (x[idx::X], x[idx::Y]);
-        let w = d.roll.w;
-        let wa = self.wheel.shape(x[idx::R_A], u.t_a);
-        let wb = self.wheel.shape(x[idx::R_B], u.t_b);
-        Ok(Outputs {
-            theta: d.roll.theta,
-            omega_a: d.omega_a,
-            omega_b: d.omega_b,
-            tau_a: d.tau_a,
-            tau_b: d.tau_b,
-            e_kin: self.kinetic_energy(x),
-            e_pot: pot.total(),
-            potential: pot,
-            contact_a: [px - w * sphi, py + w * cphi],
-            contact_b: [px + w * sphi, py - w * cphi],
-            g: [px - d.roll.sigma * sphi, py + d.roll.sigma * cphi, d.roll.h],
-            half_track: w,
-            l1_a: wa.l1,
-            l1_b: wb.l1,
-            l2_a: wa.l2,
-            l2_b: wb.l2,
-            p_motor: pb.motor,
-            p_soil: pb.soil,
-            p_diss: pb.dissipated,
-        })
-    }
-
-    /// dV/dR of one wheel in the symmetric configuration R_A = R_B = R at temperature T
-    /// (actuators plus half the weight) [N].
-    pub fn symmetric_radial_force(&self, r: Real, t: Real) -> Real {
-        self.wheel.shape(r, t).force_r + 0.5 * self.m_t * self.p.g
-    }
-
-    /// Static equilibria of the symmetric wheel at temperature T, largest radius first:
-    /// (radius, stable). Found by scanning dV/dR and bisecting each sign change.
-    pub fn symmetric_equilibria(&self, t: Real) -> Vec<(Real, bool)> {
-        let cell = &self.wheel.cell;
-        let n = 4000;
-        let lo = cell.r_closed + 1e-9;
-        let hi = cell.r_open - 1e-9;
-        let f = |r: Real| self.symmetric_radial_force(r, t);
-        let mut out = Vec::new();
-        let mut r_prev = hi;
-        let mut f_prev = f(hi);
-        for i in 1..=n {
-            let r = hi - (hi - lo) * i as Real / n as Real;
-            let fr = f(r);
-            if fr == 0.0 || (fr < 0.0) != (f_prev < 0.0) {
-                let (mut a, mut b) = (r, r_prev);
-                let fa0 = fr;
-                for _ in 0..200 {
-                    let mid = 0.5 * (a + b);
-                    if (f(mid) < 0.0) == (fa0 < 0.0) {
-                        a = mid
-                    } else {
-                        b = mid
-                    }
-                }
-                // Stable where dV/dR goes from negative (left) to positive (right).
-                out.push((0.5 * (a + b), fa0 < 0.0));
-            }
-            r_prev = r;
-            f_prev = fr;
-        }
-        out
-    }
-
-    /// The open (largest-radius) stable static equilibrium at temperature T, at rest.
-    pub fn open_equilibrium(&self, t: Real) -> Option<Real> {
-        self.symmetric_equilibria(t)
-            .into_iter()
-            .find(|&(_, stable)| stable)
-            .map(|(r, _)| r)
-    }
-
-    /// The default initial state: at rest at the origin, heading +x, both wheels at the open
-    /// cold (288 K) equilibrium.
-    pub fn default_state(&self) -> Result<StateVec<Real>, ModelError> {
-        let r = self
-            .open_equilibrium(288.0)
-            .ok_or(ModelError::InvalidParameter {
-                name: "L1_0",
-                value: self.p.sma.l1_0,
-                reason: "no stable wheel equilibrium exists at 288 K",
-            })?;
-        let mut x = [0.0; NX];
-        x[idx::R_A] = r;
-        x[idx::R_B] = r;
-        Ok(x)
     }
 }

@@ -1,0 +1,103 @@
+//! Whole-run timings of the model's hot paths, as ratios in one run (no timed tests).
+//! `cargo run --release --example bench`
+use num_dual::Dual64;
+use std::hint::black_box;
+use std::time::Instant;
+use OrigamiRobot::integrate::{dopri5, Tolerances};
+use OrigamiRobot::model::{idx, DriveMode, Inputs, Lagrange8, Robot, RobotParams, NX};
+
+fn time<F: FnMut()>(n: usize, mut f: F) -> f64 {
+    for _ in 0..n / 10 {
+        f();
+    }
+    let t = Instant::now();
+    for _ in 0..n {
+        f();
+    }
+    t.elapsed().as_secs_f64() / n as f64
+}
+
+fn main() {
+    let p = RobotParams {
+        drive_mode: DriveMode::Speed,
+        ..RobotParams::default()
+    };
+    let robot = Robot::new(p).unwrap();
+    let mut x = robot.default_state().unwrap();
+    x[idx::V] = 2.0;
+    x[idx::R_A] = 0.13;
+    x[idx::R_A_DOT] = 0.1;
+    x[idx::PHI_DOT] = 0.3;
+    let u = Inputs::default();
+    let mut dx = [0.0; NX];
+
+    let t_f = time(1_000_000, || {
+        black_box(
+            robot
+                .derivatives(black_box(&x), black_box(&u), &mut dx)
+                .unwrap(),
+        );
+    });
+    // Full Jacobian d(xdot)/dx: 9 forward-mode dual evaluations.
+    let t_jac = time(100_000, || {
+        for j in 0..NX {
+            let xd: [Dual64; NX] =
+                std::array::from_fn(|i| Dual64::new(x[i], if i == j { 1.0 } else { 0.0 }));
+            let ud = Inputs {
+                t_a: Dual64::from(u.t_a),
+                t_b: Dual64::from(u.t_b),
+                tau_a: Dual64::from(u.tau_a),
+                tau_b: Dual64::from(u.tau_b),
+                f_a: Dual64::from(u.f_a),
+                f_b: Dual64::from(u.f_b),
+                v_ref: Dual64::from(u.v_ref),
+            };
+            let mut dd = [Dual64::from(0.0); NX];
+            black_box(robot.derivatives_unchecked(&xd, &ud, &mut dd));
+        }
+    });
+    let kkt = Lagrange8::new(&robot);
+    let t_kkt = time(2_000, || {
+        black_box(kkt.reduced_accelerations(&x, &u, [0.0141, 0.0141]));
+    });
+    // A whole run: 1 s of the Fig. 11 operating point with soil forcing, rtol 1e-8.
+    let x0 = {
+        let mut s = robot.default_state().unwrap();
+        s[idx::V] = 2.0;
+        s
+    };
+    let t0 = Instant::now();
+    let mut evals = 0;
+    let f = |t: f64, y: &[f64; NX], d: &mut [f64; NX]| {
+        let ui = Inputs {
+            f_a: 10.0 * (200.0 * t).sin() + 0.5 * (300.0 * t).sin(),
+            ..u
+        };
+        robot.derivatives(y, &ui, d).map(|_| ())
+    };
+    let (_, st) = dopri5(f, 0.0, x0, 1.0, Tolerances::default(), |_, _| true).unwrap();
+    evals += st.evaluations;
+    let t_run = t0.elapsed().as_secs_f64();
+
+    println!(
+        "model derivatives (f64):              {:8.1} ns/call   (1.0x)",
+        t_f * 1e9
+    );
+    println!(
+        "Jacobian by 9 dual evaluations:       {:8.1} ns        ({:.1}x)",
+        t_jac * 1e9,
+        t_jac / t_f
+    );
+    println!(
+        "KKT reference (8 coords, AD Hessian): {:8.1} ns        ({:.0}x)",
+        t_kkt * 1e9,
+        t_kkt / t_f
+    );
+    println!(
+        "1 s simulated with soil forcing (DOPRI5, rtol 1e-8): {:.1} ms, {} steps, {} evaluations ({:.0} ns/evaluation)",
+        t_run * 1e3,
+        st.accepted,
+        evals,
+        t_run / evals as f64 * 1e9
+    );
+}
