@@ -139,13 +139,14 @@ fn panel(out: &mut String, p: &Panel, y0: f64) {
             }
         }
         out.push_str("\"/>\n");
-        let ly = top + 16.0 + 16.0 * i as f64;
+        // Legend above the frame, right-aligned, one entry per series.
+        let lx = right - 70.0 * (p.series.len() - i) as f64;
+        let ly = top - 14.0;
         let _ = writeln!(
             out,
-            r#"<line x1="{:.1}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{color}" stroke-width="2"/><text x="{:.1}" y="{:.1}" font-size="12">{}</text>"#,
-            right - 90.0,
-            right - 70.0,
-            right - 64.0,
+            r#"<line x1="{lx:.1}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{color}" stroke-width="2"/><text x="{:.1}" y="{:.1}" font-size="12">{}</text>"#,
+            lx + 20.0,
+            lx + 26.0,
             ly + 4.0,
             escape(&s.label)
         );
