@@ -1,0 +1,83 @@
+"""The Rust scenario runner (`origami-robot fig11`) as an importer: it must load the same FMU,
+and its own DOPRI5 must agree with fmpy's CVode on the same scenario.
+
+The scenario keeps its inputs constant (a hot wheel A from t = 0): fmpy's CVode right-hand
+side does not apply inputs between output points (fmpy 0.3.32, `sundials.CVodeSolver.f`), so a
+ramp would be compared against fmpy's zero-order hold, not against the model."""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+from test_conformance import STATES
+
+SCENARIO = """
+name = "pytest_runner"
+stop_time = 1.0
+output_interval = 0.05
+rtol = 1e-10
+atol = 1e-12
+[parameters]
+drive_mode = 2
+[start]
+v = 2.0
+[inputs]
+v_ref = 2.0
+[profile]
+time = [0.0, 1.0]
+T_A  = [330.0, 330.0]
+T_B  = [288.0, 288.0]
+"""
+
+
+@pytest.fixture(scope="module")
+def runner_csv(rust_runner, fmu_path, tmp_path_factory):
+    d = tmp_path_factory.mktemp("runner")
+    scenario = d / "pytest_runner.toml"
+    scenario.write_text(SCENARIO)
+    r = subprocess.run(
+        [str(rust_runner), "fig11", "--no-build", "--scenario", str(scenario)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "final heading" in r.stdout, r.stdout
+    csv = rust_runner.parent.parent / "scenarios" / "pytest_runner.csv"
+    svg = csv.with_suffix(".svg")
+    assert csv.is_file() and svg.is_file()
+    assert svg.read_text().rstrip().endswith("</svg>")
+    return np.genfromtxt(csv, delimiter=",", names=True)
+
+
+def test_runner_writes_inputs_states_and_outputs(runner_csv, md):
+    names = set(runner_csv.dtype.names)
+    for n in ["time", "T_A", "T_B", "v_ref", "x_G", "y_G", "theta"] + STATES:
+        assert n in names, f"{n} missing from the runner's CSV"
+    assert runner_csv["time"][-1] == pytest.approx(1.0, abs=1e-12)
+    assert len(runner_csv) == 21
+    for n in runner_csv.dtype.names:
+        assert np.all(np.isfinite(runner_csv[n])), n
+    assert np.all(runner_csv["T_A"] == 330.0) and np.all(runner_csv["T_B"] == 288.0)
+
+
+def test_runner_agrees_with_fmpy_cvode(runner_csv, fmu_path):
+    from fmpy import simulate_fmu
+
+    res = simulate_fmu(
+        str(fmu_path),
+        stop_time=1.0,
+        relative_tolerance=1e-10,
+        output_interval=0.05,
+        start_values={"drive_mode": 2, "v": 2.0, "v_ref": 2.0, "T_A": 330.0, "T_B": 288.0},
+        output=STATES,
+    )
+    last = res[-1]
+    assert last["time"] == pytest.approx(1.0)
+    for n in STATES:
+        a, b = float(last[n]), float(runner_csv[n][-1])
+        # CVode's global error at rtol 1e-10 is ~1e-6 on the oscillating radius rates; the
+        # runner's DOPRI5 at rtol 1e-10 agrees with its own rtol 1e-12 run to ~1e-9. A wrong
+        # input, state order or call sequence would differ by orders of magnitude more.
+        assert abs(a - b) <= 1e-4 * abs(b) + 1e-6, f"{n}: fmpy CVode {a!r} vs runner DOPRI5 {b!r}"
