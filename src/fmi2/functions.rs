@@ -697,3 +697,14 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
 
 /// Number of continuous states (for importers written against this crate).
 pub const NUMBER_OF_STATES: usize = NX;
+
+/// How often an instance evaluated the derivatives and the outputs (not part of FMI; for
+/// tests of the caching). `None` for NULL.
+///
+/// # Safety
+/// `c` must be NULL or a live instance from [`fmi2Instantiate`].
+pub unsafe fn evaluation_counts(c: fmi2Component) -> Option<(u64, u64)> {
+    // SAFETY: see the function's contract.
+    let inst = unsafe { (c as *const Instance).as_ref() }?;
+    Some((inst.cache.evaluations, inst.cache.output_evaluations))
+}

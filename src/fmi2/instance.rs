@@ -152,8 +152,9 @@ impl Logger {
 pub struct Cache {
     pub dx: Option<StateVec<Real>>,
     pub outputs: Option<Outputs>,
-    /// Number of derivative evaluations (for tests of the caching).
+    /// Number of derivative and output evaluations (for tests of the caching).
     pub evaluations: u64,
+    pub output_evaluations: u64,
 }
 
 pub struct Instance {
@@ -257,6 +258,7 @@ impl Instance {
     /// The outputs at the current point, computed at most once per change.
     pub fn outputs(&mut self) -> Result<&Outputs, Problem> {
         if self.cache.outputs.is_none() {
+            self.cache.output_evaluations += 1;
             let o = self.robot.outputs(&self.x, &self.u)?;
             self.cache.outputs = Some(o);
         }

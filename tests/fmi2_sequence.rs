@@ -1,0 +1,1013 @@
+//! The exported C functions, called directly through the rlib: call sequence, NULL and
+//! zero-length arguments, GUID, logging, invalid values, domain errors, many instances,
+//! FMU state and directional derivatives.
+use libc::c_char;
+use std::cell::RefCell;
+use std::ffi::{CStr, CString};
+use std::ptr::{null, null_mut};
+use OrigamiRobot::fmi2::types::*;
+use OrigamiRobot::fmi2::*;
+use OrigamiRobot::model::{idx, DriveMode, Inputs, Robot, RobotParams, NX};
+use OrigamiRobot::variables::{
+    derivative_vr, input_ref, sample_points, state_vr, vr_of, Access, VARIABLES,
+};
+use OrigamiRobot::GUID;
+
+use fmi2Status::*;
+
+/// One logged message.
+#[derive(Debug, Clone)]
+struct Record {
+    status: fmi2Status,
+    category: String,
+    format: String,
+    message: String,
+}
+
+type Log = RefCell<Vec<Record>>;
+
+/// A logger with the fixed arguments of the FMI logger plus the first variadic one. On x86_64
+/// System V, a variadic call passes these arguments exactly like a call of this signature, so
+/// the test sees the format string and the first argument the FMU passed.
+unsafe extern "C" fn record(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    arg: *const c_char,
+) {
+    let log = unsafe { &*(env as *const Log) };
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_owned()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    let format = s(format);
+    // Only "%s" may be used as the format; then `arg` is the message.
+    let message = if format == "%s" {
+        s(arg)
+    } else {
+        format.clone()
+    };
+    log.borrow_mut().push(Record {
+        status,
+        category: s(category),
+        format,
+        message,
+    });
+}
+
+fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    type Recorder = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        *const c_char,
+    );
+    // SAFETY: see `record` (same ABI for these arguments on x86_64 System V).
+    let logger = unsafe {
+        std::mem::transmute::<
+            Recorder,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(record as Recorder)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: log as *const Log as *mut libc::c_void,
+    }
+}
+
+/// An instance with its logger; freed on drop.
+struct Fmu {
+    c: fmi2Component,
+    log: Box<Log>,
+    _functions: Box<fmi2CallbackFunctions>,
+}
+
+impl Fmu {
+    fn new(name: &str) -> Fmu {
+        Fmu::try_new(name, GUID, Some("file:///tmp/resources")).expect("instantiate")
+    }
+
+    fn try_new(name: &str, guid: &str, resources: Option<&str>) -> Result<Fmu, Vec<Record>> {
+        let log = Box::new(RefCell::new(Vec::new()));
+        let functions = Box::new(callbacks(&log));
+        let name = CString::new(name).unwrap();
+        let guid = CString::new(guid).unwrap();
+        let res = resources.map(|r| CString::new(r).unwrap());
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmi2ModelExchange,
+                guid.as_ptr(),
+                res.as_ref().map_or(null(), |r| r.as_ptr()),
+                &*functions,
+                fmi2False,
+                fmi2True,
+            )
+        };
+        if c.is_null() {
+            Err(log.borrow().clone())
+        } else {
+            Ok(Fmu {
+                c,
+                log,
+                _functions: functions,
+            })
+        }
+    }
+
+    fn last(&self) -> Record {
+        self.log
+            .borrow()
+            .last()
+            .cloned()
+            .expect("a message was logged")
+    }
+
+    fn messages(&self) -> String {
+        self.log
+            .borrow()
+            .iter()
+            .map(|r| r.message.clone())
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
+    fn setup_init(&self) {
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+                fmi2OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
+        }
+    }
+
+    fn to_continuous(&self) {
+        self.setup_init();
+        unsafe {
+            assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK);
+            let mut info = fmi2EventInfo::default();
+            assert_eq!(fmi2NewDiscreteStates(self.c, &mut info), fmi2OK);
+            assert_eq!(info.newDiscreteStatesNeeded, fmi2False);
+            assert_eq!(fmi2EnterContinuousTimeMode(self.c), fmi2OK);
+        }
+    }
+
+    fn set_real(&self, name: &str, v: f64) -> fmi2Status {
+        let vr = vr_of(name).unwrap();
+        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
+    }
+
+    fn get_real(&self, name: &str) -> (fmi2Status, f64) {
+        let vr = vr_of(name).unwrap();
+        let mut v = f64::NAN;
+        let s = unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) };
+        (s, v)
+    }
+
+    fn real(&self, name: &str) -> f64 {
+        let (s, v) = self.get_real(name);
+        assert_eq!(s, fmi2OK, "GetReal {name}: {}", self.messages());
+        v
+    }
+
+    fn states(&self) -> [f64; NX] {
+        let mut x = [0.0; NX];
+        assert_eq!(
+            unsafe { fmi2GetContinuousStates(self.c, x.as_mut_ptr(), NX) },
+            fmi2OK
+        );
+        x
+    }
+
+    fn set_states(&self, x: &[f64; NX]) -> fmi2Status {
+        unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), NX) }
+    }
+
+    fn derivatives(&self) -> (fmi2Status, [f64; NX]) {
+        let mut dx = [f64::NAN; NX];
+        let s = unsafe { fmi2GetDerivatives(self.c, dx.as_mut_ptr(), NX) };
+        (s, dx)
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+fn default_robot() -> Robot {
+    Robot::new(RobotParams::default()).unwrap()
+}
+
+#[test]
+fn types_platform_and_version() {
+    assert_eq!(
+        unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) },
+        c"default"
+    );
+    assert_eq!(unsafe { CStr::from_ptr(fmi2GetVersion()) }, c"2.0");
+}
+
+#[test]
+fn wrong_or_missing_guid_and_name_are_rejected() {
+    let log = Fmu::try_new("a", "{00000000-1111-2222-3333-444444444444}", None)
+        .err()
+        .expect("wrong GUID must be refused");
+    let r = log.last().expect("the refusal is logged");
+    assert!(r.message.contains("wrong GUID"), "{r:?}");
+    assert!(r.message.contains(GUID));
+    assert_eq!(r.status, fmi2Error);
+    assert_eq!(r.category, "logStatusError");
+    assert!(Fmu::try_new("", GUID, None).is_err(), "empty name");
+    let log = Box::new(RefCell::new(Vec::new()));
+    let functions = callbacks(&log);
+    unsafe {
+        // NULL GUID, NULL name, Co-Simulation, and NULL callbacks: all NULL, no crash.
+        let n = c"x".as_ptr();
+        let g = CString::new(GUID).unwrap();
+        assert!(fmi2Instantiate(n, fmi2ModelExchange, null(), null(), &functions, 0, 1).is_null());
+        assert!(log
+            .borrow()
+            .last()
+            .unwrap()
+            .message
+            .contains("missing GUID"));
+        assert!(fmi2Instantiate(
+            null(),
+            fmi2ModelExchange,
+            g.as_ptr(),
+            null(),
+            &functions,
+            0,
+            1
+        )
+        .is_null());
+        assert!(
+            fmi2Instantiate(n, fmi2CoSimulation, g.as_ptr(), null(), &functions, 0, 1).is_null()
+        );
+        assert!(log
+            .borrow()
+            .last()
+            .unwrap()
+            .message
+            .contains("Model Exchange only"));
+        assert!(fmi2Instantiate(
+            n,
+            fmi2ModelExchange,
+            c"{bad}".as_ptr(),
+            null(),
+            null(),
+            0,
+            1
+        )
+        .is_null());
+        // The right GUID with NULL callbacks and NULL resources works.
+        let c = fmi2Instantiate(n, fmi2ModelExchange, g.as_ptr(), null(), null(), 0, 0);
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(
+            fmi2SetTime(c, 1.0),
+            fmi2Error,
+            "illegal call without a logger"
+        );
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn resource_locations() {
+    for uri in [
+        None,
+        Some("file:/tmp/res"),
+        Some("file:///tmp/res"),
+        Some("file:////tmp/res"),
+        Some("file://localhost/tmp/res"),
+        Some("file:///tmp/with%20space/res"),
+        Some("http://example.com/res"),
+    ] {
+        let f = Fmu::try_new("r", GUID, uri).unwrap_or_else(|l| panic!("{uri:?}: {l:?}"));
+        f.setup_init();
+    }
+    use std::path::Path;
+    assert_eq!(
+        resource_path("file:/tmp/res").as_deref(),
+        Some(Path::new("/tmp/res"))
+    );
+    assert_eq!(
+        resource_path("file:///tmp/res").as_deref(),
+        Some(Path::new("/tmp/res"))
+    );
+    assert_eq!(
+        resource_path("file:////tmp/res").as_deref(),
+        Some(Path::new("/tmp/res"))
+    );
+    assert_eq!(
+        resource_path("file://localhost/tmp/r").as_deref(),
+        Some(Path::new("/tmp/r"))
+    );
+    assert_eq!(
+        resource_path("file:///tmp/a%20b%25c").as_deref(),
+        Some(Path::new("/tmp/a b%c"))
+    );
+    assert_eq!(resource_path("file:///tmp/bad%zz"), None);
+    assert_eq!(resource_path("http://x/y"), None);
+}
+
+#[test]
+fn illegal_call_sequences_are_errors() {
+    let f = Fmu::new("seq");
+    unsafe {
+        // Instantiated: no time, no states, no values, no terminate.
+        assert_eq!(fmi2SetTime(f.c, 0.5), fmi2Error);
+        let r = f.last();
+        assert!(r.message.contains("illegal call sequence"), "{r:?}");
+        assert!(r.message.contains("fmi2SetTime"));
+        assert_eq!(r.category, "logStatusError");
+        // An error leaves the instance in the Error state: only Reset/Free/getters remain.
+        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        let (s, _) = f.get_real("x");
+        assert_eq!(s, fmi2Error, "GetReal is not allowed in Instantiated");
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        assert_eq!(fmi2Terminate(f.c), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(f.c), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        // A regular run works after the reset.
+        f.to_continuous();
+        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        let (mut enter, mut term) = (7, 7);
+        assert_eq!(
+            fmi2CompletedIntegratorStep(f.c, fmi2True, &mut enter, &mut term),
+            fmi2OK
+        );
+        assert_eq!((enter, term), (fmi2False, fmi2False));
+        assert_eq!(
+            fmi2NewDiscreteStates(f.c, &mut fmi2EventInfo::default()),
+            fmi2Error
+        );
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        assert_eq!(fmi2EnterEventMode(f.c), fmi2OK);
+        assert_eq!(fmi2EnterContinuousTimeMode(f.c), fmi2OK);
+        assert_eq!(fmi2Terminate(f.c), fmi2OK);
+        // Terminated: values can be read, nothing else.
+        assert!(f.real("R_A") > 0.0);
+        assert_eq!(fmi2SetTime(f.c, 1.0), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        // The NULL instance.
+        assert_eq!(fmi2SetTime(null_mut(), 1.0), fmi2Error);
+        assert_eq!(fmi2Reset(null_mut()), fmi2Error);
+        fmi2FreeInstance(null_mut());
+    }
+}
+
+#[test]
+fn null_pointers_and_zero_lengths() {
+    let f = Fmu::new("null");
+    f.to_continuous();
+    unsafe {
+        assert_eq!(fmi2GetReal(f.c, null(), 0, null_mut()), fmi2OK);
+        assert_eq!(fmi2GetInteger(f.c, null(), 0, null_mut()), fmi2OK);
+        assert_eq!(fmi2GetBoolean(f.c, null(), 0, null_mut()), fmi2OK);
+        assert_eq!(fmi2GetString(f.c, null(), 0, null_mut()), fmi2OK);
+        assert_eq!(fmi2SetReal(f.c, null(), 0, null()), fmi2OK);
+        assert_eq!(fmi2SetInteger(f.c, null(), 0, null()), fmi2OK);
+        assert_eq!(fmi2SetBoolean(f.c, null(), 0, null()), fmi2OK);
+        assert_eq!(fmi2SetString(f.c, null(), 0, null()), fmi2OK);
+        assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 0), fmi2OK);
+        assert_eq!(
+            fmi2GetDirectionalDerivative(f.c, null(), 0, null(), 0, null(), null_mut()),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetDebugLogging(f.c, fmi2True, 0, null()), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(f.c, null_mut()), fmi2OK);
+        // Non-zero lengths with NULL pointers are errors, not crashes.
+        let vr = 0u32;
+        let mut v = 0.0;
+        assert_eq!(fmi2GetReal(f.c, null(), 1, &mut v), fmi2Error);
+        assert!(f.last().message.contains("vr is NULL"));
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        assert_eq!(fmi2GetReal(f.c, &vr, 1, null_mut()), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        assert_eq!(fmi2GetDerivatives(f.c, null_mut(), NX), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        assert_eq!(fmi2NewDiscreteStates(f.c, null_mut()), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        let mut flag = 0;
+        assert_eq!(
+            fmi2CompletedIntegratorStep(f.c, 0, null_mut(), &mut flag),
+            fmi2Error
+        );
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        // Wrong lengths.
+        let mut x = [0.0; NX + 1];
+        assert_eq!(
+            fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX + 1),
+            fmi2Error
+        );
+        assert!(f.last().message.contains("9 continuous states"));
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        assert_eq!(fmi2GetEventIndicators(f.c, x.as_mut_ptr(), 1), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        // Unknown value references and wrong types.
+        let bad = VARIABLES.len() as u32;
+        assert_eq!(fmi2GetReal(f.c, &bad, 1, &mut v), fmi2Error);
+        assert!(f.last().message.contains("unknown value reference"));
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        let b = 0u32;
+        let mut i = 0;
+        assert_eq!(fmi2GetBoolean(f.c, &b, 1, &mut i), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.to_continuous();
+        let dm = vr_of("drive_mode").unwrap();
+        assert_eq!(fmi2GetInteger(f.c, &dm, 1, &mut i), fmi2OK);
+        assert_eq!(i, DriveMode::Torque as i32);
+        assert_eq!(fmi2GetReal(f.c, &dm, 1, &mut v), fmi2Error);
+    }
+}
+
+#[test]
+fn percent_signs_reach_the_logger_as_an_argument() {
+    let f = Fmu::new("robot%s%n%d");
+    unsafe {
+        let cat = c"log%s%n%x";
+        let cats = [cat.as_ptr()];
+        assert_eq!(
+            fmi2SetDebugLogging(f.c, fmi2True, 1, cats.as_ptr()),
+            fmi2Error
+        );
+    }
+    let r = f.last();
+    assert_eq!(r.format, "%s");
+    assert!(r.message.contains("\"log%s%n%x\""), "{r:?}");
+    assert_eq!(r.category, "logStatusError");
+    // Every message so far used "%s" and a real category.
+    for r in f.log.borrow().iter() {
+        assert_eq!(r.format, "%s");
+        assert!(r.category.starts_with("log"), "{r:?}");
+    }
+    // A NULL category entry is refused.
+    let g = Fmu::new("g");
+    unsafe {
+        let cats = [null::<c_char>()];
+        assert_eq!(
+            fmi2SetDebugLogging(g.c, fmi2True, 1, cats.as_ptr()),
+            fmi2Error
+        );
+        let ok = [c"logEvents".as_ptr()];
+        assert_eq!(fmi2Reset(g.c), fmi2OK);
+        assert_eq!(fmi2SetDebugLogging(g.c, fmi2False, 1, ok.as_ptr()), fmi2OK);
+    }
+    // With logEvents off, mode changes are not logged; errors still are.
+    let n = g.log.borrow().len();
+    g.setup_init();
+    assert_eq!(g.log.borrow().len(), n);
+}
+
+#[test]
+fn nan_and_invalid_values_are_rejected_by_name() {
+    let f = Fmu::new("nan");
+    assert_eq!(f.set_real("T_A", f64::NAN), fmi2Error);
+    assert!(f.last().message.contains("T_A"), "{:?}", f.last());
+    assert!(f.last().message.contains("NaN"));
+    assert_eq!(f.real("T_A"), 288.0, "the rejected value is not stored");
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    assert_eq!(f.set_real("xi", f64::INFINITY), fmi2Error);
+    assert!(f.last().message.contains("xi"));
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    // Physically invalid parameters are refused by Robot::new, with the parameter's name.
+    assert_eq!(f.set_real("m_W", -1.0), fmi2Error);
+    assert!(f.last().message.contains("m_W"), "{:?}", f.last());
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    assert_eq!(f.set_real("lambda", 2.0), fmi2Error);
+    assert!(f.last().message.contains("lambda"));
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    // Enumeration out of range.
+    let dm = vr_of("drive_mode").unwrap();
+    unsafe { assert_eq!(fmi2SetInteger(f.c, &dm, 1, &3), fmi2Error) };
+    assert!(f.last().message.contains("drive_mode"));
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    // States and inputs in Continuous-Time Mode.
+    f.to_continuous();
+    let mut x = f.states();
+    x[idx::V] = f64::NAN;
+    assert_eq!(f.set_states(&x), fmi2Error);
+    assert!(f.last().message.contains("state v"), "{:?}", f.last());
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    f.to_continuous();
+    assert_eq!(f.set_real("tau_B", f64::NEG_INFINITY), fmi2Error);
+    assert!(f.last().message.contains("tau_B"));
+    // Calculated variables cannot be set.
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    assert_eq!(f.set_real("E_kin", 1.0), fmi2Error);
+    assert_eq!(f.set_real("R_open", 1.0), fmi2Error);
+}
+
+#[test]
+fn parameters_only_before_initialization_ends_and_states_keep_their_start() {
+    let f = Fmu::new("par");
+    let x0 = default_robot().default_state().unwrap();
+    let l1_0 = RobotParams::default().sma.l1_0;
+    assert_eq!(f.set_real("L1_0", l1_0 * 1.01), fmi2OK);
+    assert_eq!(f.set_real("m_G", 0.2), fmi2OK);
+    f.setup_init();
+    assert_eq!(
+        f.set_real("d", 0.3),
+        fmi2OK,
+        "allowed in Initialization Mode"
+    );
+    assert_eq!(
+        f.states(),
+        x0,
+        "setting parameters does not move the start state"
+    );
+    assert_eq!(f.real("m_t"), 0.2 + 2.0 * RobotParams::default().wheel.m_w);
+    assert_eq!(f.real("L1_0"), l1_0 * 1.01);
+    unsafe { assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK) };
+    assert_eq!(f.set_real("m_G", 0.3), fmi2Error);
+    assert!(
+        f.last().message.contains("m_G cannot be set"),
+        "{:?}",
+        f.last()
+    );
+    assert_eq!(f.real("m_G"), 0.2);
+    // Inputs can be set in Event and Continuous-Time Mode.
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    f.to_continuous();
+    assert_eq!(f.set_real("T_A", 330.0), fmi2OK);
+    assert_eq!(f.real("T_A"), 330.0);
+    // Calculated parameters follow the model.
+    let r = default_robot();
+    assert_eq!(f.real("R_closed"), r.cell().r_closed);
+    assert_eq!(f.real("R_open"), r.cell().r_open);
+    assert_eq!(f.real("k_E"), r.wheel().bias.k);
+    let p = RobotParams::default();
+    let ta = p.sma.t_m + p.sma.c2 * p.sma.c2 / (4.0 * p.sma.c1 * p.sma.c3);
+    assert!((f.real("T_A_austenite") - ta).abs() < 1e-9 * ta);
+}
+
+#[test]
+fn derivatives_and_outputs_match_the_model_and_are_cached() {
+    let f = Fmu::new("cache");
+    let robot = default_robot();
+    f.to_continuous();
+    let (_, _) = unsafe { evaluation_counts(f.c) }.unwrap();
+    let pts = sample_points(&robot, 1, 5);
+    let (x, u) = pts[0];
+    assert_eq!(f.set_states(&x), fmi2OK);
+    for (name, v) in [
+        ("T_A", u.t_a),
+        ("T_B", u.t_b),
+        ("tau_A", u.tau_a),
+        ("tau_B", u.tau_b),
+        ("F_A", u.f_a),
+        ("F_B", u.f_b),
+        ("v_ref", u.v_ref),
+    ] {
+        assert_eq!(f.set_real(name, v), fmi2OK);
+    }
+    let (e0, o0) = unsafe { evaluation_counts(f.c) }.unwrap();
+    let (s, dx) = f.derivatives();
+    assert_eq!(s, fmi2OK);
+    let mut expected = [0.0; NX];
+    robot.derivatives(&x, &u, &mut expected).unwrap();
+    assert_eq!(dx, expected, "bit-identical to Robot::derivatives");
+    // Again, and through GetReal: no new evaluation.
+    let (_, dx2) = f.derivatives();
+    assert_eq!(dx2, dx);
+    assert_eq!(f.real("der(v)"), dx[idx::V]);
+    unsafe { assert_eq!(fmi2SetTime(f.c, 0.25), fmi2OK) };
+    f.derivatives();
+    assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap().0, e0 + 1);
+    // Outputs: computed once for many reads.
+    let out = robot.outputs(&x, &u).unwrap();
+    assert_eq!(f.real("theta"), out.theta);
+    assert_eq!(f.real("E_total"), out.e_kin + out.e_pot);
+    assert_eq!(f.real("y_contact_B"), out.contact_b[1]);
+    assert_eq!(f.real("P_diss"), out.p_diss);
+    assert_eq!(f.real("tau_A_applied"), out.tau_a);
+    assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap().1, o0 + 1);
+    // A new state invalidates.
+    let mut x2 = x;
+    x2[idx::V] += 0.1;
+    assert_eq!(f.set_states(&x2), fmi2OK);
+    let (_, dx3) = f.derivatives();
+    assert_ne!(dx3, dx);
+    assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap().0, e0 + 2);
+    // Every output variable in the table is served.
+    for (vr, v) in VARIABLES.iter().enumerate() {
+        if !v.is_integer() {
+            let mut val = f64::NAN;
+            let vr = vr as u32;
+            assert_eq!(
+                unsafe { fmi2GetReal(f.c, &vr, 1, &mut val) },
+                fmi2OK,
+                "{}",
+                v.name
+            );
+            assert!(val.is_finite(), "{}", v.name);
+        }
+    }
+}
+
+#[test]
+fn out_of_domain_state_is_a_discard() {
+    let f = Fmu::new("domain");
+    f.to_continuous();
+    let r_open = f.real("R_open");
+    let good = f.states();
+    let mut x = good;
+    x[idx::R_A] = r_open + 0.01;
+    assert_eq!(f.set_states(&x), fmi2OK);
+    let (s, _) = f.derivatives();
+    assert_eq!(s, fmi2Discard);
+    let r = f.last();
+    assert_eq!(r.status, fmi2Discard);
+    assert_eq!(r.category, "logStatusDiscard");
+    assert!(r.message.contains("R_A"), "{r:?}");
+    assert_eq!(f.get_real("der(v)").0, fmi2Discard);
+    assert_eq!(f.get_real("E_kin").0, fmi2Discard);
+    assert_eq!(f.get_real("x").0, fmi2OK, "states stay readable");
+    // Discard does not end the run: a valid state works again.
+    assert_eq!(f.set_states(&good), fmi2OK);
+    assert_eq!(f.derivatives().0, fmi2OK);
+    x[idx::R_B] = f.real("R_closed");
+    x[idx::R_A] = good[idx::R_A];
+    assert_eq!(f.set_states(&x), fmi2OK);
+    assert_eq!(f.derivatives().0, fmi2Discard);
+    assert!(f.last().message.contains("R_B"));
+}
+
+#[test]
+fn many_instantiate_free_cycles_do_not_leak() {
+    fn rss_kb() -> usize {
+        let s = std::fs::read_to_string("/proc/self/statm").unwrap();
+        let pages: usize = s.split_whitespace().nth(1).unwrap().parse().unwrap();
+        pages * 4
+    }
+    let guid = CString::new(GUID).unwrap();
+    let cycle = |i: usize| unsafe {
+        let name = CString::new(format!("cycle{i}")).unwrap();
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            fmi2ModelExchange,
+            guid.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        let mut s = null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
+        if i % 2 == 0 {
+            assert_eq!(fmi2FreeFMUstate(c, &mut s), fmi2OK);
+        } // else: freed with the instance
+        fmi2FreeInstance(c);
+    };
+    for i in 0..300 {
+        cycle(i);
+    }
+    let before = rss_kb();
+    for i in 0..3000 {
+        cycle(i);
+    }
+    let after = rss_kb();
+    assert!(
+        after < before + 1024,
+        "RSS grew from {before} kB to {after} kB"
+    );
+}
+
+#[test]
+fn two_instances_are_independent() {
+    let a = Fmu::new("A");
+    let b = Fmu::new("B");
+    let dm = vr_of("drive_mode").unwrap();
+    unsafe {
+        assert_eq!(
+            fmi2SetInteger(b.c, &dm, 1, &(DriveMode::Speed as i32)),
+            fmi2OK
+        )
+    };
+    assert_eq!(a.set_real("tau_A", 0.01), fmi2OK);
+    a.to_continuous();
+    b.to_continuous();
+    let robot_b = Robot::new(RobotParams {
+        drive_mode: DriveMode::Speed,
+        ..RobotParams::default()
+    })
+    .unwrap();
+    let x0 = robot_b.default_state().unwrap();
+    let (_, da) = a.derivatives();
+    let (_, db) = b.derivatives();
+    let mut eb = [0.0; NX];
+    robot_b
+        .derivatives(&x0, &Inputs::default(), &mut eb)
+        .unwrap();
+    assert_eq!(db, eb);
+    assert_ne!(da, db);
+    unsafe { fmi2Terminate(a.c) };
+    assert_eq!(b.derivatives().1, eb, "B unaffected by A's termination");
+}
+
+/// Explicit Euler through the C API; returns the state after every step.
+fn euler(f: &Fmu, t0: f64, h: f64, n: usize) -> Vec<[f64; NX]> {
+    let mut out = Vec::new();
+    let mut t = t0;
+    for _ in 0..n {
+        let x = f.states();
+        let (s, dx) = f.derivatives();
+        assert_eq!(s, fmi2OK, "{}", f.messages());
+        let next: [f64; NX] = std::array::from_fn(|i| x[i] + h * dx[i]);
+        t += h;
+        unsafe { assert_eq!(fmi2SetTime(f.c, t), fmi2OK) };
+        assert_eq!(f.set_states(&next), fmi2OK);
+        out.push(next);
+    }
+    out
+}
+
+#[test]
+fn fmu_state_round_trip_is_bit_exact_and_blobs_are_validated() {
+    let f = Fmu::new("state");
+    let dm = vr_of("drive_mode").unwrap();
+    unsafe {
+        assert_eq!(
+            fmi2SetInteger(f.c, &dm, 1, &(DriveMode::Speed as i32)),
+            fmi2OK
+        )
+    };
+    assert_eq!(f.set_real("T_A", 300.0), fmi2OK);
+    f.to_continuous();
+    euler(&f, 0.0, 1e-4, 500);
+    let mut saved = null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(f.c, &mut saved), fmi2OK) };
+    assert!(!saved.is_null());
+    let t_saved = 0.05;
+    let h = 1e-4;
+    let first = euler(&f, t_saved, h, 2000);
+    assert_eq!(f.set_real("v_ref", -1.0), fmi2OK);
+    euler(&f, 0.25, h, 10);
+    // Restore: same trajectory, bit for bit, including the input values.
+    unsafe { assert_eq!(fmi2SetFMUstate(f.c, saved), fmi2OK) };
+    assert_eq!(f.real("v_ref"), 2.0);
+    let again = euler(&f, t_saved, h, 2000);
+    assert_ne!(first[0], first[1999], "the robot moves");
+    assert_eq!(first, again);
+    // Serialize, then restore into a fresh instance.
+    let mut size = 0;
+    unsafe { assert_eq!(fmi2SerializedFMUstateSize(f.c, saved, &mut size), fmi2OK) };
+    let mut blob = vec![0 as c_char; size];
+    unsafe {
+        assert_eq!(
+            fmi2SerializeFMUstate(f.c, saved, blob.as_mut_ptr(), size),
+            fmi2OK
+        );
+        assert_eq!(
+            fmi2SerializeFMUstate(f.c, saved, blob.as_mut_ptr(), size - 1),
+            fmi2Error
+        );
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+    }
+    let g = Fmu::new("restored");
+    let mut s2 = null_mut();
+    unsafe {
+        assert_eq!(
+            fmi2DeSerializeFMUstate(g.c, blob.as_ptr(), size, &mut s2),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetFMUstate(g.c, s2), fmi2OK);
+    }
+    assert_eq!(g.real("T_A"), 300.0);
+    let mut i = 0;
+    unsafe { assert_eq!(fmi2GetInteger(g.c, &dm, 1, &mut i), fmi2OK) };
+    assert_eq!(i, DriveMode::Speed as i32);
+    assert_eq!(
+        euler(&g, t_saved, h, 2000),
+        first,
+        "restored in another instance"
+    );
+    // Corrupted, truncated and foreign blobs are refused.
+    let try_blob = |b: &[c_char]| {
+        let h = Fmu::new("foreign");
+        let mut s = null_mut();
+        let st = unsafe { fmi2DeSerializeFMUstate(h.c, b.as_ptr(), b.len(), &mut s) };
+        (st, s.is_null(), h.last().message)
+    };
+    for pos in [0, 9, 13, 30, 60, size / 2, size - 1] {
+        let mut bad = blob.clone();
+        bad[pos] ^= 0x10;
+        let (st, null_state, msg) = try_blob(&bad);
+        assert_eq!(st, fmi2Error, "flipped byte {pos} accepted");
+        assert!(null_state);
+        assert!(!msg.is_empty());
+    }
+    let (st, _, msg) = try_blob(&blob[..size - 5]);
+    assert_eq!(st, fmi2Error);
+    assert!(msg.contains("bytes") || msg.contains("truncated"), "{msg}");
+    let garbage: Vec<c_char> = (0..size).map(|i| (i * 7 + 3) as c_char).collect();
+    let (st, _, msg) = try_blob(&garbage);
+    assert_eq!(st, fmi2Error);
+    assert!(msg.contains("magic"), "{msg}");
+    let (st, _, _) = try_blob(&[]);
+    assert_eq!(st, fmi2Error);
+    // Freeing: the pointer is cleared, and a freed or foreign state is refused.
+    unsafe {
+        let stale = saved;
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut saved), fmi2OK);
+        assert!(saved.is_null());
+        f.to_continuous();
+        assert_eq!(fmi2SetFMUstate(f.c, stale), fmi2Error);
+        assert!(f.last().message.contains("not an FMU state"));
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        assert_eq!(
+            fmi2SetFMUstate(f.c, s2),
+            fmi2Error,
+            "state of another instance"
+        );
+    }
+}
+
+/// All knowns (states, inputs) and all unknowns with exact derivatives.
+fn knowns_and_unknowns() -> (Vec<u32>, Vec<u32>) {
+    let mut knowns = Vec::new();
+    let mut unknowns = Vec::new();
+    for (vr, v) in VARIABLES.iter().enumerate() {
+        match v.access {
+            Access::State(_) => {
+                knowns.push(vr as u32);
+                unknowns.push(vr as u32);
+            }
+            Access::Input(_) => knowns.push(vr as u32),
+            Access::Derivative(_) | Access::Output { exact: Some(_), .. } => {
+                unknowns.push(vr as u32)
+            }
+            _ => {}
+        }
+    }
+    (knowns, unknowns)
+}
+
+fn values(f: &Fmu, vrs: &[u32]) -> Vec<f64> {
+    let mut out = vec![0.0; vrs.len()];
+    assert_eq!(
+        unsafe { fmi2GetReal(f.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+        fmi2OK,
+        "{}",
+        f.messages()
+    );
+    out
+}
+
+fn set_values(f: &Fmu, vrs: &[u32], v: &[f64]) {
+    for (&vr, &x) in vrs.iter().zip(v) {
+        match VARIABLES[vr as usize].access {
+            Access::State(i) => {
+                let mut s = f.states();
+                s[i] = x;
+                assert_eq!(f.set_states(&s), fmi2OK);
+            }
+            _ => assert_eq!(unsafe { fmi2SetReal(f.c, &vr, 1, &x) }, fmi2OK),
+        }
+    }
+}
+
+#[test]
+fn directional_derivatives_match_central_differences() {
+    let (knowns, unknowns) = knowns_and_unknowns();
+    let mut checked = 0;
+    for mode in [DriveMode::Torque, DriveMode::Speed] {
+        let robot = Robot::new(RobotParams {
+            drive_mode: mode,
+            ..RobotParams::default()
+        })
+        .unwrap();
+        for (x, u) in sample_points(&robot, 3, 99 + mode as u64) {
+            let f = Fmu::new("jac");
+            let dm = vr_of("drive_mode").unwrap();
+            unsafe { assert_eq!(fmi2SetInteger(f.c, &dm, 1, &(mode as i32)), fmi2OK) };
+            f.to_continuous();
+            let mut base: Vec<f64> = x.to_vec();
+            base.extend((0..7).map(|i| *input_ref(&u, i)));
+            // knowns are the 7 inputs (vr 0..7) and 9 states; order them as in `knowns`.
+            let known_value = |vr: u32| match VARIABLES[vr as usize].access {
+                Access::State(i) => base[i],
+                Access::Input(i) => base[NX + i],
+                _ => unreachable!(),
+            };
+            let at: Vec<f64> = knowns.iter().map(|&k| known_value(k)).collect();
+            set_values(&f, &knowns, &at);
+            for (k, &kvr) in knowns.iter().enumerate() {
+                let mut seed = vec![0.0; knowns.len()];
+                seed[k] = 1.0;
+                let mut dd = vec![f64::NAN; unknowns.len()];
+                let st = unsafe {
+                    fmi2GetDirectionalDerivative(
+                        f.c,
+                        unknowns.as_ptr(),
+                        unknowns.len(),
+                        knowns.as_ptr(),
+                        knowns.len(),
+                        seed.as_ptr(),
+                        dd.as_mut_ptr(),
+                    )
+                };
+                assert_eq!(st, fmi2OK, "{}", f.messages());
+                let h = 1e-6 * at[k].abs().max(1.0);
+                let mut plus = at.clone();
+                plus[k] += h;
+                set_values(&f, &knowns, &plus);
+                let fp = values(&f, &unknowns);
+                let mut minus = at.clone();
+                minus[k] -= h;
+                set_values(&f, &knowns, &minus);
+                let fm = values(&f, &unknowns);
+                set_values(&f, &knowns, &at);
+                for (j, &uvr) in unknowns.iter().enumerate() {
+                    let fd = (fp[j] - fm[j]) / (2.0 * h);
+                    // Truncation error O(h^2) plus rounding of the values over 2 h.
+                    let noise = 1e-13 * fp[j].abs().max(fm[j].abs()) / h;
+                    let tol = 2e-5 * fd.abs().max(dd[j].abs()) + noise + 1e-12;
+                    assert!(
+                        (fd - dd[j]).abs() <= tol,
+                        "{mode:?}: d {} / d {}: exact {} vs central difference {}",
+                        VARIABLES[uvr as usize].name,
+                        VARIABLES[kvr as usize].name,
+                        dd[j],
+                        fd
+                    );
+                    checked += 1;
+                }
+            }
+            // Unsupported unknowns and knowns are errors with a message.
+            let e_kin = vr_of("E_kin").unwrap();
+            let mut out = 0.0;
+            let st = unsafe {
+                fmi2GetDirectionalDerivative(f.c, &e_kin, 1, &knowns[0], 1, &1.0, &mut out)
+            };
+            assert_eq!(st, fmi2Error);
+            assert!(f.last().message.contains("E_kin"));
+            unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+            f.to_continuous();
+            let xi = vr_of("xi").unwrap();
+            let dv = derivative_vr(idx::V);
+            let st = unsafe { fmi2GetDirectionalDerivative(f.c, &dv, 1, &xi, 1, &1.0, &mut out) };
+            assert_eq!(st, fmi2Error);
+            assert!(f.last().message.contains("xi"));
+        }
+    }
+    assert!(checked > 1000);
+    // States as unknowns map trivially (and non-square calls work here).
+    let f = Fmu::new("trivial");
+    f.to_continuous();
+    let (xs, xr) = (state_vr(idx::R_A), state_vr(idx::PHI));
+    let mut out = [f64::NAN; 2];
+    let ks = [xs, vr_of("T_A").unwrap()];
+    let st = unsafe {
+        fmi2GetDirectionalDerivative(
+            f.c,
+            [xs, xr].as_ptr(),
+            2,
+            ks.as_ptr(),
+            2,
+            [2.5, 1.0].as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, fmi2OK);
+    assert_eq!(out, [2.5, 0.0]);
+}
