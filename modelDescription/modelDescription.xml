@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{dda5f72d-be3a-ddb8-c444-93ae56654370}"
+  guid="{b4f90b38-10ef-7cba-9e00-dc9cde83a780}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   generationTool="origami_robot 0.1.0"
   variableNamingConvention="structured"
@@ -981,98 +981,98 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-    <Unknown index="8" dependencies="8" dependenciesKind="constant"/>
-    <Unknown index="9" dependencies="9" dependenciesKind="constant"/>
-    <Unknown index="10" dependencies="10" dependenciesKind="constant"/>
-    <Unknown index="11" dependencies="11" dependenciesKind="constant"/>
-    <Unknown index="12" dependencies="12" dependenciesKind="constant"/>
-    <Unknown index="13" dependencies="13" dependenciesKind="constant"/>
-    <Unknown index="14" dependencies="14" dependenciesKind="constant"/>
-    <Unknown index="15" dependencies="15" dependenciesKind="constant"/>
-    <Unknown index="16" dependencies="16" dependenciesKind="constant"/>
-    <Unknown index="26" dependencies="11 12" dependenciesKind="dependent dependent"/>
-    <Unknown index="27" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
-    <Unknown index="28" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
-    <Unknown index="29"/>
-    <Unknown index="30"/>
-    <Unknown index="31"/>
-    <Unknown index="32"/>
-    <Unknown index="33"/>
-    <Unknown index="34"/>
-    <Unknown index="35"/>
-    <Unknown index="36"/>
-    <Unknown index="37" dependencies="3 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Unknown index="38" dependencies="4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Unknown index="39"/>
-    <Unknown index="40"/>
-    <Unknown index="41"/>
-    <Unknown index="42"/>
-    <Unknown index="43"/>
-    <Unknown index="44"/>
-    <Unknown index="45"/>
-    <Unknown index="46" dependencies="11 12" dependenciesKind="dependent dependent"/>
-    <Unknown index="47"/>
-    <Unknown index="48"/>
-    <Unknown index="49"/>
-    <Unknown index="50"/>
-    <Unknown index="51"/>
-    <Unknown index="52"/>
-    <Unknown index="53"/>
+      <Unknown index="8" dependencies="8" dependenciesKind="constant"/>
+      <Unknown index="9" dependencies="9" dependenciesKind="constant"/>
+      <Unknown index="10" dependencies="10" dependenciesKind="constant"/>
+      <Unknown index="11" dependencies="11" dependenciesKind="constant"/>
+      <Unknown index="12" dependencies="12" dependenciesKind="constant"/>
+      <Unknown index="13" dependencies="13" dependenciesKind="constant"/>
+      <Unknown index="14" dependencies="14" dependenciesKind="constant"/>
+      <Unknown index="15" dependencies="15" dependenciesKind="constant"/>
+      <Unknown index="16" dependencies="16" dependenciesKind="constant"/>
+      <Unknown index="26" dependencies="11 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="27" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37" dependencies="3 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46" dependencies="11 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
     </Outputs>
     <Derivatives>
-    <Unknown index="17" dependencies="10 13" dependenciesKind="dependent dependent"/>
-    <Unknown index="18" dependencies="10 13" dependenciesKind="dependent dependent"/>
-    <Unknown index="19" dependencies="14" dependenciesKind="constant"/>
-    <Unknown index="20" dependencies="15" dependenciesKind="constant"/>
-    <Unknown index="21" dependencies="16" dependenciesKind="constant"/>
-    <Unknown index="22" dependencies="3 4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Unknown index="23" dependencies="3 4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Unknown index="24" dependencies="1 2 5 6 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Unknown index="25" dependencies="1 2 5 6 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="10 13" dependenciesKind="dependent dependent"/>
+      <Unknown index="18" dependencies="10 13" dependenciesKind="dependent dependent"/>
+      <Unknown index="19" dependencies="14" dependenciesKind="constant"/>
+      <Unknown index="20" dependencies="15" dependenciesKind="constant"/>
+      <Unknown index="21" dependencies="16" dependenciesKind="constant"/>
+      <Unknown index="22" dependencies="3 4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="3 4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="1 2 5 6 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="1 2 5 6 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-    <Unknown index="17"/>
-    <Unknown index="18"/>
-    <Unknown index="19"/>
-    <Unknown index="20"/>
-    <Unknown index="21"/>
-    <Unknown index="22"/>
-    <Unknown index="23"/>
-    <Unknown index="24"/>
-    <Unknown index="25"/>
-    <Unknown index="26"/>
-    <Unknown index="27"/>
-    <Unknown index="28"/>
-    <Unknown index="29"/>
-    <Unknown index="30"/>
-    <Unknown index="31"/>
-    <Unknown index="32"/>
-    <Unknown index="33"/>
-    <Unknown index="34"/>
-    <Unknown index="35"/>
-    <Unknown index="36"/>
-    <Unknown index="37"/>
-    <Unknown index="38"/>
-    <Unknown index="39"/>
-    <Unknown index="40"/>
-    <Unknown index="41"/>
-    <Unknown index="42"/>
-    <Unknown index="43"/>
-    <Unknown index="44"/>
-    <Unknown index="45"/>
-    <Unknown index="46"/>
-    <Unknown index="47"/>
-    <Unknown index="48"/>
-    <Unknown index="49"/>
-    <Unknown index="50"/>
-    <Unknown index="51"/>
-    <Unknown index="52"/>
-    <Unknown index="53"/>
-    <Unknown index="85"/>
-    <Unknown index="86"/>
-    <Unknown index="87"/>
-    <Unknown index="88"/>
-    <Unknown index="89"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -975,7 +975,7 @@ pub fn dependencies() -> Result<DependencyTable, ModelError> {
 
 /// Write an `<Unknown>` element; `deps` are value references (index = vr + 1).
 fn unknown(out: &mut String, vr: u32, deps: Option<&[(u32, bool)]>) {
-    let _ = write!(out, "    <Unknown index=\"{}\"", vr + 1);
+    let _ = write!(out, "      <Unknown index=\"{}\"", vr + 1);
     if let Some(deps) = deps {
         let list: Vec<String> = deps.iter().map(|(k, _)| (k + 1).to_string()).collect();
         let kinds: Vec<&str> = deps

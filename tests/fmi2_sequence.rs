@@ -1011,3 +1011,28 @@ fn directional_derivatives_match_central_differences() {
     assert_eq!(st, fmi2OK);
     assert_eq!(out, [2.5, 0.0]);
 }
+
+#[test]
+fn a_panic_becomes_a_logged_fatal_and_only_free_remains() {
+    let f = Fmu::new("panic");
+    f.to_continuous();
+    let st = unsafe { guarded_for_tests(f.c, || panic!("boom %s%n")) };
+    assert_eq!(st, fmi2Fatal);
+    let r = f.last();
+    assert_eq!(r.status, fmi2Fatal);
+    assert_eq!(r.category, "logStatusFatal");
+    assert_eq!(r.format, "%s");
+    assert!(r.message.contains("boom %s%n"), "{r:?}");
+    // Fatal: everything but fmi2FreeInstance is refused.
+    unsafe {
+        assert_eq!(fmi2Reset(f.c), fmi2Error);
+        assert_eq!(
+            fmi2GetContinuousStates(f.c, [0.0; NX].as_mut_ptr(), NX),
+            fmi2Error
+        );
+        assert_eq!(fmi2SetDebugLogging(f.c, fmi2True, 0, null()), fmi2Error);
+    }
+    assert!(f.last().message.contains("illegal call sequence"));
+    assert!(f.last().message.contains("Fatal"));
+    // Dropping `f` calls fmi2FreeInstance, which is allowed.
+}

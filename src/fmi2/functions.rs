@@ -698,6 +698,21 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
 /// Number of continuous states (for importers written against this crate).
 pub const NUMBER_OF_STATES: usize = NX;
 
+/// Run `f` inside the guard of instance `c` as if it were the body of an FMI function (not
+/// part of FMI: lets tests prove that a panic becomes a logged `fmi2Fatal`).
+///
+/// # Safety
+/// `c` must be NULL or a live instance from [`fmi2Instantiate`].
+#[doc(hidden)]
+pub unsafe fn guarded_for_tests(c: fmi2Component, f: impl FnOnce()) -> fmi2Status {
+    unsafe {
+        with_instance(c, "guarded_for_tests", ALLOWED_RESET, |_| {
+            f();
+            OK
+        })
+    }
+}
+
 /// How often an instance evaluated the derivatives and the outputs (not part of FMI; for
 /// tests of the caching). `None` for NULL.
 ///
