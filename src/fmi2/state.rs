@@ -75,7 +75,8 @@ pub const ALLOWED_GET_VALUES: Mask = Mask(READABLE);
 pub const ALLOWED_SET_VALUES: Mask = Mask(INST | INIT | EVENT | CONT);
 pub const ALLOWED_SET_PARAMETERS: Mask = Mask(INST | INIT);
 pub const ALLOWED_SET_INPUTS: Mask = Mask(INST | INIT | EVENT | CONT);
-pub const ALLOWED_GET_FMU_STATE: Mask = Mask(LIVE);
+/// Not in Error: a state captured there could not be used to recover.
+pub const ALLOWED_GET_FMU_STATE: Mask = Mask(INST | INIT | EVENT | CONT | TERM);
 pub const ALLOWED_SET_FMU_STATE: Mask = Mask(LIVE);
 pub const ALLOWED_FREE_FMU_STATE: Mask = Mask(LIVE);
 pub const ALLOWED_SERIALIZE: Mask = Mask(LIVE);
