@@ -15,6 +15,38 @@ use OrigamiRobot::GUID;
 
 use fmi2Status::*;
 
+/// Counts heap allocations per thread, to prove that the integration hot path does not allocate.
+struct CountingAllocator;
+
+thread_local! {
+    static ALLOCATIONS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+fn count_allocation() {
+    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
+
+unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        count_allocation();
+        unsafe { std::alloc::System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        unsafe { std::alloc::System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, size: usize) -> *mut u8 {
+        count_allocation();
+        unsafe { std::alloc::System.realloc(ptr, layout, size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: CountingAllocator = CountingAllocator;
+
+fn allocations() -> u64 {
+    ALLOCATIONS.with(|c| c.get())
+}
+
 /// One logged message.
 #[derive(Debug, Clone)]
 struct Record {
@@ -1043,4 +1075,52 @@ fn a_panic_becomes_a_logged_fatal_and_only_free_remains() {
     assert!(f.last().message.contains("illegal call sequence"));
     assert!(f.last().message.contains("Fatal"));
     // Dropping `f` calls fmi2FreeInstance, which is allowed.
+}
+
+#[test]
+fn the_integration_hot_path_does_not_allocate() {
+    let f = Fmu::new("alloc");
+    f.to_continuous();
+    let mut x = f.states();
+    let vr_tau = vr_of("tau_A").unwrap();
+    let vr_der = derivative_vr(idx::V);
+    let unknowns: Vec<u32> = (0..NX).map(derivative_vr).collect();
+    let knowns: Vec<u32> = (0..NX).map(state_vr).collect();
+    let seed = [1.0; NX];
+    let mut dd = [0.0; NX];
+    let mut dx = [0.0; NX];
+    let mut v = 0.0;
+    let before = allocations();
+    for i in 0..100 {
+        x[idx::V] = 1e-3 * i as f64;
+        let tau = 1e-4 * i as f64;
+        unsafe {
+            assert_eq!(fmi2SetTime(f.c, i as f64 * 1e-3), fmi2OK);
+            assert_eq!(fmi2SetReal(f.c, &vr_tau, 1, &tau), fmi2OK);
+            assert_eq!(fmi2SetContinuousStates(f.c, x.as_ptr(), NX), fmi2OK);
+            assert_eq!(fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX), fmi2OK);
+            assert_eq!(fmi2GetReal(f.c, &vr_der, 1, &mut v), fmi2OK);
+            assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 0), fmi2OK);
+            let (mut a, mut b) = (0, 0);
+            assert_eq!(fmi2CompletedIntegratorStep(f.c, 1, &mut a, &mut b), fmi2OK);
+            assert_eq!(
+                fmi2GetDirectionalDerivative(
+                    f.c,
+                    unknowns.as_ptr(),
+                    NX,
+                    knowns.as_ptr(),
+                    NX,
+                    seed.as_ptr(),
+                    dd.as_mut_ptr()
+                ),
+                fmi2OK
+            );
+        }
+        assert_eq!(v, dx[idx::V]);
+    }
+    assert_eq!(
+        allocations() - before,
+        0,
+        "heap allocations on the hot path"
+    );
 }
