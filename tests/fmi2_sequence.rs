@@ -649,13 +649,25 @@ fn derivatives_and_outputs_match_the_model_and_are_cached() {
     assert_eq!(f.real("P_diss"), out.p_diss);
     assert_eq!(f.real("tau_A_applied"), out.tau_a);
     assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap().1, o0 + 1);
+    // Setting the same values again keeps the cache.
+    assert_eq!(f.set_states(&x), fmi2OK);
+    assert_eq!(f.set_real("T_A", u.t_a), fmi2OK);
+    assert_eq!(f.derivatives().1, dx);
+    assert_eq!(f.real("theta"), out.theta);
+    assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap(), (e0 + 1, o0 + 1));
+    // A changed input invalidates.
+    assert_eq!(f.set_real("F_A", u.f_a + 0.5), fmi2OK);
+    assert_ne!(f.derivatives().1, dx);
+    assert_eq!(f.set_real("F_A", u.f_a), fmi2OK);
+    assert_eq!(f.derivatives().1, dx);
+    assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap().0, e0 + 3);
     // A new state invalidates.
     let mut x2 = x;
     x2[idx::V] += 0.1;
     assert_eq!(f.set_states(&x2), fmi2OK);
     let (_, dx3) = f.derivatives();
     assert_ne!(dx3, dx);
-    assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap().0, e0 + 2);
+    assert_eq!(unsafe { evaluation_counts(f.c) }.unwrap().0, e0 + 4);
     // Every output variable in the table is served.
     for (vr, v) in VARIABLES.iter().enumerate() {
         if !v.is_integer() {

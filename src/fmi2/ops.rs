@@ -17,6 +17,11 @@ fn lookup(vr: u32) -> Result<&'static Variable, Problem> {
     })
 }
 
+/// Bitwise equality (so that 0.0 and -0.0, which the model may treat differently, differ).
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
 fn check_len(what: &str, n: usize) -> Result<(), Problem> {
     if n == NX {
         Ok(())
@@ -150,9 +155,14 @@ impl Instance {
             self.robot = Robot::new(params)?;
             self.params = params;
         }
+        let changed = params_changed
+            || !same_bits(&x, &self.x)
+            || (0..NU).any(|i| input_ref(&u, i).to_bits() != input_ref(&self.u, i).to_bits());
         self.x = x;
         self.u = u;
-        self.invalidate();
+        if changed {
+            self.invalidate();
+        }
         OK
     }
 
@@ -230,8 +240,11 @@ impl Instance {
                 x[i]
             )));
         }
-        self.x.copy_from_slice(x);
-        self.invalidate();
+        // Importers often set the same values again: keep the cache then.
+        if !same_bits(x, &self.x) {
+            self.x.copy_from_slice(x);
+            self.invalidate();
+        }
         OK
     }
 
