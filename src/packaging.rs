@@ -168,7 +168,7 @@ fn table(out: &mut String, title: &str, vars: &[(usize, &Variable)], d: &Default
         "<tr><th>name</th><th>value reference</th><th>unit</th>"
     );
     if start {
-        out.push_str("<th>start</th>");
+        out.push_str("<th>start / default</th>");
     }
     out.push_str("<th>description</th></tr>\n");
     for (vr, v) in vars {
@@ -179,7 +179,10 @@ fn table(out: &mut String, title: &str, vars: &[(usize, &Variable)], d: &Default
             html_escape(v.unit)
         );
         if start {
-            let s = start_value(v, d).unwrap_or_default();
+            let s = match v.access {
+                Access::Calculated(f) => format!("{:?}", f(&d.robot)),
+                _ => start_value(v, d).unwrap_or_default(),
+            };
             let _ = write!(out, "<td>{}</td>", html_escape(&s));
         }
         let _ = writeln!(out, "<td>{}</td></tr>", html_escape(v.description));
@@ -210,9 +213,9 @@ pub fn documentation_html() -> Result<String, crate::model::ModelError> {
          a speed servo (<code>drive_mode = speed</code>, input <code>v_ref</code>).</p>\n\
          <h2>Use</h2>\n<ul>\n<li>Model Exchange only, no events, no event indicators; \
          GUID <code>{guid}</code>.</li>\n\
-         <li>Set parameters before or during initialization; the states start at the open \
-         equilibrium of the default wheel at 288 K (setting a parameter does not move them; \
-         set the states explicitly if needed).</li>\n\
+         <li>Set parameters before or during initialization; the states start at the \
+         model's default state for the default parameters (setting a parameter does not move \
+         them; set the states explicitly if needed).</li>\n\
          <li>A state outside the range where the origami cell exists (e.g. a radius outside \
          [<code>R_closed</code>, <code>R_open</code>]) makes <code>fmi2GetDerivatives</code> \
          return <code>fmi2Discard</code>: reduce the step size.</li>\n\
@@ -267,10 +270,10 @@ pub fn documentation_html() -> Result<String, crate::model::ModelError> {
     o.push_str("</p>\n");
     table(
         &mut o,
-        "Calculated parameters",
+        "Calculated parameters (value at the default parameters)",
         &pick(&|v| v.causality() == Causality::CalculatedParameter),
         &d,
-        false,
+        true,
     );
     table(
         &mut o,

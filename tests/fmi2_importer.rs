@@ -89,6 +89,47 @@ fn the_fmu_has_the_expected_description_and_symbols() {
     let me = md.model_exchange.as_ref().unwrap();
     assert_eq!(me.model_identifier, "OrigamiRobot");
     assert_eq!(me.provides_directional_derivative, Some(true));
+    // Exactly the three files; the XML is the committed one.
+    let file = std::fs::File::open(fmu()).unwrap();
+    let mut zip = zip::ZipArchive::new(file).unwrap();
+    let mut names: Vec<String> = zip.file_names().map(str::to_owned).collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "binaries/linux64/OrigamiRobot.so",
+            "documentation/index.html",
+            "modelDescription.xml"
+        ]
+    );
+    let mut xml = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").unwrap(), &mut xml)
+        .unwrap();
+    let committed = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ))
+    .unwrap();
+    assert_eq!(xml, committed);
+    let mut html = String::new();
+    std::io::Read::read_to_string(
+        &mut zip.by_name("documentation/index.html").unwrap(),
+        &mut html,
+    )
+    .unwrap();
+    for v in OrigamiRobot::variables::VARIABLES {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{} undocumented",
+            v.name
+        );
+        let escaped = v
+            .description
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;");
+        assert!(html.contains(&escaped), "{}", v.name);
+    }
     // All 35 functions are exported by the packed library.
     let so = imp.archive_path().join("binaries/linux64/OrigamiRobot.so");
     let so = std::ffi::CString::new(so.to_str().unwrap()).unwrap();
