@@ -1136,3 +1136,34 @@ fn the_integration_hot_path_does_not_allocate() {
         "heap allocations on the hot path"
     );
 }
+
+#[test]
+fn instances_on_several_threads_do_not_interfere() {
+    // Reference: one instance, alone.
+    let reference = {
+        let f = Fmu::new("ref");
+        assert_eq!(f.set_real("T_A", 305.0), fmi2OK);
+        f.to_continuous();
+        euler(&f, 0.0, 1e-4, 500)
+    };
+    let handles: Vec<_> = (0..4)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let f = Fmu::new(&format!("thread{k}"));
+                // Different inputs on the other threads, the same on thread 0.
+                let t_a = if k == 0 { 305.0 } else { 290.0 + k as f64 };
+                assert_eq!(f.set_real("T_A", t_a), fmi2OK);
+                f.to_continuous();
+                (k, euler(&f, 0.0, 1e-4, 500))
+            })
+        })
+        .collect();
+    for h in handles {
+        let (k, traj) = h.join().unwrap();
+        if k == 0 {
+            assert_eq!(traj, reference);
+        } else {
+            assert_ne!(traj, reference);
+        }
+    }
+}
