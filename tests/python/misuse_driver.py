@@ -131,20 +131,40 @@ def case_wrong_guid(f, vr):
     return out
 
 
+def each_on_a_fresh_instance(f, checks, continuous_time):
+    """Run every check on its own instance: an fmi2Error moves an instance to the Error
+    state, where other calls are legal or illegal for other reasons."""
+    out = {}
+    for key, call in checks.items():
+        c = f.instantiate()
+        assert c
+        if continuous_time:
+            f.to_continuous_time(c)
+        out[key] = call(c)
+        f.lib.fmi2FreeInstance(c)
+    return out
+
+
 def case_call_order(f, vr):
     L = f.lib
-    c = f.instantiate()
-    assert c
-    out = {
-        "set_time_before_init": L.fmi2SetTime(c, 0.0),
-        "get_real_in_instantiated": L.fmi2GetReal(c, vrs(vr["x"]), 1, reals(0.0)),
-        "get_derivatives_in_instantiated": L.fmi2GetDerivatives(c, reals(*[0.0] * 9), 9),
-        "exit_init_before_enter": L.fmi2ExitInitializationMode(c),
-    }
-    L.fmi2FreeInstance(c)
+    x = vrs(vr["x"])
+    out = each_on_a_fresh_instance(f, {
+        "set_time_before_init": lambda c: L.fmi2SetTime(c, 0.0),
+        "get_real_in_instantiated": lambda c: L.fmi2GetReal(c, x, 1, reals(0.0)),
+        "get_derivatives_in_instantiated": lambda c: L.fmi2GetDerivatives(c, reals(*[0.0] * 9), 9),
+        "set_states_in_instantiated": lambda c: L.fmi2SetContinuousStates(c, reals(*[0.0] * 9), 9),
+        "exit_init_before_enter": lambda c: L.fmi2ExitInitializationMode(c),
+        "new_discrete_states_in_instantiated": lambda c: L.fmi2NewDiscreteStates(c, byref(fmi2EventInfo())),
+    }, continuous_time=False)
+    out.update(each_on_a_fresh_instance(f, {
+        "enter_init_in_continuous_time": lambda c: L.fmi2EnterInitializationMode(c),
+        "setup_experiment_after_init": lambda c: L.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+        "set_parameter_in_continuous_time": lambda c: L.fmi2SetInteger(
+            c, vrs(vr["drive_mode"]), 1, (c_int * 1)(2)),
+    }, continuous_time=True))
     # A NULL component must not be dereferenced.
     out["set_time_null_component"] = L.fmi2SetTime(None, 0.0)
-    out["get_real_null_component"] = L.fmi2GetReal(None, vrs(vr["x"]), 1, reals(0.0))
+    out["get_real_null_component"] = L.fmi2GetReal(None, x, 1, reals(0.0))
     L.fmi2FreeInstance(None)
     out["free_null_survived"] = True
     return out
@@ -152,32 +172,37 @@ def case_call_order(f, vr):
 
 def case_null_pointers(f, vr):
     L = f.lib
-    c = f.instantiate()
-    assert c
-    f.to_continuous_time(c)
-    out = {
+    ok_checks = {
         # nvr = 0 with NULL arrays is legal and does nothing.
-        "get_real_0": L.fmi2GetReal(c, None, 0, None),
-        "set_real_0": L.fmi2SetReal(c, None, 0, None),
-        "get_integer_0": L.fmi2GetInteger(c, None, 0, None),
-        "set_integer_0": L.fmi2SetInteger(c, None, 0, None),
-        "get_boolean_0": L.fmi2GetBoolean(c, None, 0, None),
-        "set_boolean_0": L.fmi2SetBoolean(c, None, 0, None),
-        "get_string_0": L.fmi2GetString(c, None, 0, None),
-        "set_string_0": L.fmi2SetString(c, None, 0, None),
-        "get_event_indicators_0": L.fmi2GetEventIndicators(c, None, 0),
-        # NULL arrays with a nonzero length are errors, not crashes.
-        "get_real_null_1": L.fmi2GetReal(c, None, 1, None),
-        "set_real_null_1": L.fmi2SetReal(c, None, 1, None),
-        "get_derivatives_null_9": L.fmi2GetDerivatives(c, None, 9),
-        "set_states_null_9": L.fmi2SetContinuousStates(c, None, 9),
-        "get_states_null_9": L.fmi2GetContinuousStates(c, None, 9),
-        # A wrong number of states is an error.
-        "get_derivatives_wrong_nx": L.fmi2GetDerivatives(c, reals(*[0.0] * 3), 3),
-        # An unknown value reference is an error.
-        "get_real_bad_vr": L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0)),
+        "get_real_0": lambda c: L.fmi2GetReal(c, None, 0, None),
+        "set_real_0": lambda c: L.fmi2SetReal(c, None, 0, None),
+        "get_integer_0": lambda c: L.fmi2GetInteger(c, None, 0, None),
+        "set_integer_0": lambda c: L.fmi2SetInteger(c, None, 0, None),
+        "get_boolean_0": lambda c: L.fmi2GetBoolean(c, None, 0, None),
+        "set_boolean_0": lambda c: L.fmi2SetBoolean(c, None, 0, None),
+        "get_string_0": lambda c: L.fmi2GetString(c, None, 0, None),
+        "set_string_0": lambda c: L.fmi2SetString(c, None, 0, None),
+        "get_event_indicators_0": lambda c: L.fmi2GetEventIndicators(c, None, 0),
     }
-    L.fmi2FreeInstance(c)
+    error_checks = {
+        # NULL arrays with a nonzero length are errors, not crashes.
+        "get_real_null_1": lambda c: L.fmi2GetReal(c, None, 1, None),
+        "get_real_null_values": lambda c: L.fmi2GetReal(c, vrs(vr["x"]), 1, None),
+        "set_real_null_1": lambda c: L.fmi2SetReal(c, None, 1, None),
+        "set_real_null_values": lambda c: L.fmi2SetReal(c, vrs(vr["v_ref"]), 1, None),
+        "get_derivatives_null_9": lambda c: L.fmi2GetDerivatives(c, None, 9),
+        "set_states_null_9": lambda c: L.fmi2SetContinuousStates(c, None, 9),
+        "get_states_null_9": lambda c: L.fmi2GetContinuousStates(c, None, 9),
+        "get_nominals_null_9": lambda c: L.fmi2GetNominalsOfContinuousStates(c, None, 9),
+        "completed_step_null_flags": lambda c: L.fmi2CompletedIntegratorStep(c, 1, None, None),
+        "new_discrete_states_null": lambda c: L.fmi2NewDiscreteStates(c, None),
+        # A wrong number of states is an error.
+        "get_derivatives_wrong_nx": lambda c: L.fmi2GetDerivatives(c, reals(*[0.0] * 3), 3),
+        # An unknown value reference is an error.
+        "get_real_bad_vr": lambda c: L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0)),
+    }
+    out = each_on_a_fresh_instance(f, ok_checks, continuous_time=True)
+    out.update(each_on_a_fresh_instance(f, error_checks, continuous_time=True))
     return out
 
 
@@ -192,11 +217,15 @@ def case_percent_logger(f, vr):
     out["bad_uri_instantiated"] = c is not None
     if c:
         L.fmi2FreeInstance(c)
-    c = f.instantiate(name=name)
-    out["instantiated"] = c is not None
-    if c:
-        out["set_time_before_init"] = L.fmi2SetTime(c, 0.0)
-        out["get_real_bad_vr"] = L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0))
+    for key, call in {
+        "set_time_before_init": lambda c: L.fmi2SetTime(c, 0.0),
+        "get_real_bad_vr": lambda c: L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0)),
+    }.items():
+        c = f.instantiate(name=name)
+        out["instantiated"] = c is not None
+        if not c:
+            break
+        out[key] = call(c)
         L.fmi2FreeInstance(c)
     return out
 

@@ -55,7 +55,9 @@ def test_instantiate_rejects_wrong_guid_and_bad_arguments(case):
 def test_wrong_call_order_is_an_error(case):
     res, msgs = case("call_order")
     for key in ("set_time_before_init", "get_real_in_instantiated", "get_derivatives_in_instantiated",
-                "exit_init_before_enter", "set_time_null_component", "get_real_null_component"):
+                "set_states_in_instantiated", "exit_init_before_enter",
+                "new_discrete_states_in_instantiated", "enter_init_in_continuous_time", "setup_experiment_after_init",
+                "set_parameter_in_continuous_time", "set_time_null_component", "get_real_null_component"):
         assert res[key] == ERROR, f"{key}: status {res[key]}, expected fmi2Error ({res})"
     assert res["free_null_survived"]
     assert any(m["status"] == ERROR for m in msgs), "illegal calls must be logged"
@@ -66,8 +68,10 @@ def test_null_pointers(case):
     for key in ("get_real_0", "set_real_0", "get_integer_0", "set_integer_0", "get_boolean_0",
                 "set_boolean_0", "get_string_0", "set_string_0", "get_event_indicators_0"):
         assert res[key] == OK, f"{key}: NULL arrays with length 0 must be accepted ({res})"
-    for key in ("get_real_null_1", "set_real_null_1", "get_derivatives_null_9", "set_states_null_9",
-                "get_states_null_9", "get_derivatives_wrong_nx", "get_real_bad_vr"):
+    for key in ("get_real_null_1", "get_real_null_values", "set_real_null_1", "set_real_null_values",
+                "get_derivatives_null_9", "set_states_null_9", "get_states_null_9", "get_nominals_null_9",
+                "completed_step_null_flags", "new_discrete_states_null", "get_derivatives_wrong_nx",
+                "get_real_bad_vr"):
         assert res[key] == ERROR, f"{key}: status {res[key]}, expected fmi2Error ({res})"
 
 

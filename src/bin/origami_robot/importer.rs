@@ -374,6 +374,19 @@ pub fn unpack(fmu: &Path, dir: &Path) -> Result<ModelDescription, String> {
     ModelDescription::parse(&xml)
 }
 
+/// `file:///abs/path` with every byte outside RFC 3986's unreserved set (and '/') escaped.
+fn file_uri(path: &Path) -> String {
+    let mut uri = String::from("file://");
+    for &b in path.as_os_str().as_encoded_bytes() {
+        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+            uri.push(b as char);
+        } else {
+            uri.push_str(&format!("%{b:02X}"));
+        }
+    }
+    uri
+}
+
 /// Declare the function-pointer table and its loader in one place.
 macro_rules! fmi2_functions {
     ($($field:ident = $sym:literal : fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
@@ -457,7 +470,7 @@ impl Library {
                 return Err(e);
             }
         };
-        let uri = format!("file://{}/resources", dir_abs.display());
+        let uri = file_uri(&dir_abs.join("resources"));
         Ok(Library {
             handle,
             f,
@@ -678,6 +691,14 @@ mod tests {
     <Derivatives><Unknown index="2" dependencies=""/></Derivatives>
   </ModelStructure>
 </fmiModelDescription>"#;
+
+    #[test]
+    fn resource_uris_are_escaped() {
+        assert_eq!(
+            file_uri(Path::new("/a b/%c/résumé")),
+            "file:///a%20b/%25c/r%C3%A9sum%C3%A9"
+        );
+    }
 
     #[test]
     fn parses_the_subset_we_need() {

@@ -288,6 +288,7 @@ fn summary(
     csv: &Path,
     svg: &Path,
 ) -> Result<(), String> {
+    let first = |name: &str| column(rec, name).map(|c| *c.first().unwrap_or(&f64::NAN));
     let last = |name: &str| column(rec, name).map(|c| *c.last().unwrap_or(&f64::NAN));
     let min =
         |name: &str| column(rec, name).map(|c| c.iter().copied().fold(f64::INFINITY, f64::min));
@@ -298,10 +299,10 @@ fn summary(
         last("Phi")?.to_degrees()
     );
     println!(
-        "  final position of G    = ({:.4}, {:.4}) m; lateral offset y_G = {:.4} m",
+        "  final position of G    = ({:.4}, {:.4}) m; lateral offset (y_G - y_G(0)) = {:.4} m",
         last("x_G")?,
         last("y_G")?,
-        last("y_G")?
+        last("y_G")? - first("y_G")?
     );
     println!(
         "  smallest radii         = R_A {:.4} m, R_B {:.4} m",
