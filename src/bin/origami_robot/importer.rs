@@ -14,7 +14,8 @@
 //! receives `message` and the first variadic argument unchanged. Our FMU always logs with the
 //! format `"%s"` and the finished text as that one argument, so `(message == "%s", arg1)` is all
 //! we need; any other format is printed as it stands (with `%%` shown as `%`), and its
-//! arguments are never read. On other targets only the format string is printed.
+//! arguments are never read. On other targets (where this argument passing is not guaranteed)
+//! only the format string is printed.
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -91,7 +92,11 @@ unsafe extern "C" fn logger(
     arg1: *const c_char,
 ) {
     let fmt = c_str(message);
-    let text = if fmt == "%s" && cfg!(all(target_os = "linux", target_pointer_width = "64")) {
+    const SAME_REGISTERS: bool = cfg!(all(
+        target_os = "linux",
+        any(target_arch = "x86_64", target_arch = "aarch64")
+    ));
+    let text = if fmt == "%s" && SAME_REGISTERS {
         c_str(arg1)
     } else {
         fmt.replace("%%", "%").into()
