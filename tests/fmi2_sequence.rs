@@ -384,6 +384,23 @@ fn illegal_call_sequences_are_errors() {
         assert_eq!(fmi2Reset(f.c), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(f.c), fmi2Error);
         assert_eq!(fmi2Reset(f.c), fmi2OK);
+        // Initialization Mode: derivatives through GetReal only; no states can be pushed.
+        f.setup_init();
+        assert!(f.real("der(v)").is_finite());
+        let (s, _) = f.derivatives();
+        assert_eq!(
+            s, fmi2Error,
+            "fmi2GetDerivatives is not allowed in Initialization Mode"
+        );
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.setup_init();
+        assert_eq!(f.set_states(&[0.1; NX]), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        // Event Mode: states are not set there either.
+        f.setup_init();
+        assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
+        assert_eq!(f.set_states(&[0.1; NX]), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
         // A regular run works after the reset.
         f.to_continuous();
         assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2Error);

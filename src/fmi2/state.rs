@@ -86,8 +86,9 @@ pub const ALLOWED_NEW_DISCRETE_STATES: Mask = Mask(EVENT);
 pub const ALLOWED_ENTER_CONTINUOUS_TIME_MODE: Mask = Mask(EVENT);
 pub const ALLOWED_COMPLETED_INTEGRATOR_STEP: Mask = Mask(CONT);
 pub const ALLOWED_SET_TIME: Mask = Mask(EVENT | CONT);
-pub const ALLOWED_SET_CONTINUOUS_STATES: Mask = Mask(EVENT | CONT);
-pub const ALLOWED_GET_DERIVATIVES: Mask = Mask(READABLE);
+pub const ALLOWED_SET_CONTINUOUS_STATES: Mask = Mask(CONT);
+/// Not in Initialization Mode (the derivatives can be read there with fmi2GetReal).
+pub const ALLOWED_GET_DERIVATIVES: Mask = Mask(EVENT | CONT | TERM | ERR);
 pub const ALLOWED_GET_EVENT_INDICATORS: Mask = Mask(READABLE);
 pub const ALLOWED_GET_CONTINUOUS_STATES: Mask = Mask(READABLE);
-pub const ALLOWED_GET_NOMINALS: Mask = Mask(LIVE);
+pub const ALLOWED_GET_NOMINALS: Mask = Mask(INST | EVENT | CONT | TERM | ERR);
