@@ -3,7 +3,8 @@
 //! Accepted: `# comments`, `[section]` headers, and `key = value` lines where value is a number,
 //! a "string", or a one-line array of numbers `[1, 2.5, 3e2]`. Sections:
 //! * top level: `name` (string), `stop_time`, `output_interval` [s], `rtol`, `atol`;
-//! * `[parameters]`: Integer variables of the FMU set before initialization (e.g. `drive_mode`);
+//! * `[parameters]`: parameters set before initialization, Integer/Enumeration (e.g.
+//!   `drive_mode = 2`) or Real (e.g. `xi = 1.0`), as the model description declares them;
 //! * `[start]`: Real start values set before initialization (e.g. `v = 2.0`);
 //! * `[inputs]`: constant Real inputs (e.g. `v_ref = 2.0`);
 //! * `[profile]`: `time = [...]` and, for any Real input, an array of the same length: the
@@ -18,7 +19,7 @@ pub struct Scenario {
     pub output_interval: f64,
     pub rtol: f64,
     pub atol: f64,
-    pub parameters: Vec<(String, i32)>,
+    pub parameters: Vec<(String, f64)>,
     pub start: Vec<(String, f64)>,
     pub inputs: Vec<(String, f64)>,
     /// Breakpoint times of the profile (strictly increasing).
@@ -143,13 +144,9 @@ impl Scenario {
                     ("", "output_interval") => sc.output_interval = number(&value, &key, line)?,
                     ("", "rtol") => sc.rtol = number(&value, &key, line)?,
                     ("", "atol") => sc.atol = number(&value, &key, line)?,
-                    ("parameters", _) => {
-                        let x = number(&value, &key, line)?;
-                        if x.fract() != 0.0 || x.abs() > i32::MAX as f64 {
-                            return Err(format!("line {line}: {key} must be an integer"));
-                        }
-                        sc.parameters.push((key, x as i32));
-                    }
+                    ("parameters", _) => sc
+                        .parameters
+                        .push((key.clone(), number(&value, &key, line)?)),
                     ("start", _) => sc.start.push((key.clone(), number(&value, &key, line)?)),
                     ("inputs", _) => sc.inputs.push((key.clone(), number(&value, &key, line)?)),
                     ("profile", "time") => match value {
@@ -232,7 +229,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(sc.name, "t # not a comment");
-        assert_eq!(sc.parameters, vec![("drive_mode".to_string(), 2)]);
+        assert_eq!(sc.parameters, vec![("drive_mode".to_string(), 2.0)]);
         assert_eq!(sc.start, vec![("v".to_string(), 2.0)]);
         let mut u = [0.0];
         sc.profile_at(0.5, &mut u);

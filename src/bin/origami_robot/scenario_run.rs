@@ -167,7 +167,16 @@ pub fn run(fmu: &Path, scenario_path: &Path, out_dir: &Path) -> Result<(), Strin
         .map_err(fmi)?;
     for (name, value) in &sc.parameters {
         let v = md.variable(name)?;
-        inst.set_integer(&[v.vr], &[*value]).map_err(fmi)?;
+        match v.type_name.as_str() {
+            "Real" => inst.set_real(&[v.vr], &[*value]).map_err(fmi)?,
+            "Integer" | "Enumeration" => {
+                if value.fract() != 0.0 || value.abs() > i32::MAX as f64 {
+                    return Err(format!("parameter {name} = {value} must be an integer"));
+                }
+                inst.set_integer(&[v.vr], &[*value as i32]).map_err(fmi)?
+            }
+            other => return Err(format!("parameter {name} is {other}; not supported")),
+        }
     }
     for (name, value) in sc.start.iter().chain(&sc.inputs) {
         inst.set_real(&[md.real_vr(name)?], &[*value])
