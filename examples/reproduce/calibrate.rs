@@ -1,0 +1,200 @@
+//! The calibration scan of the radial damping xi: the regime of the continuously forced robot
+//! (speed mode 2 m/s, T = 288 K, scenarios/calibration.toml) for a grid of xi and the forcing
+//! cases of Sec. 5, on the pure model with RK4 (160 steps per forcing period), two threads.
+use std::fmt::Write as _;
+
+use crate::diag::classify;
+use crate::fmu::NX;
+use crate::model::ModelVf;
+use crate::scenario::Scenario;
+use crate::sim::{run, Method};
+
+/// One case of the scan: label, m_G, delta2 on A and on B.
+pub const CASES: [(&str, f64, f64, f64); 10] = [
+    ("d2=0", 0.1, 0.0, 0.0),
+    ("d2=0.5", 0.1, 0.5, 0.5),
+    ("d2=1", 0.1, 1.0, 1.0),
+    ("d2=1.5", 0.1, 1.5, 1.5),
+    ("A0.5/B1.5", 0.1, 0.5, 1.5),
+    ("A1/B1.5", 0.1, 1.0, 1.5),
+    ("mG0.2 d2=0", 0.2, 0.0, 0.0),
+    ("mG0.2 d2=0.5", 0.2, 0.5, 0.5),
+    ("mG0.2 d2=1", 0.2, 1.0, 1.0),
+    ("mG0.2 d2=1.5", 0.2, 1.5, 1.5),
+];
+
+#[derive(Debug, Clone)]
+pub struct Cell {
+    pub xi: f64,
+    pub case: usize,
+    /// One regime per realisation (P<n> period-n, C chaotic, Q quasi-periodic, F failed).
+    pub label: String,
+}
+
+fn start_state(vf: &ModelVf, sc: &Scenario) -> [f64; NX] {
+    let mut x = vf.default_state();
+    for (k, v) in &sc.start {
+        let i = [
+            "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+        ]
+        .iter()
+        .position(|n| n == k)
+        .expect("a state name");
+        x[i] = *v;
+    }
+    x[3] += sc.asymmetry;
+    x
+}
+
+/// Imperfections (added to R_A's start) of the realisations of one scan cell: the regimes
+/// are multistable, so each cell is run from three nearby starts.
+pub const ASYMMETRIES: [f64; 3] = [1e-6, -1e-6, 3e-6];
+
+fn short(label: &str) -> String {
+    match label {
+        "chaotic" => "C".into(),
+        "quasi-periodic" => "Q".into(),
+        "failed" => "F".into(),
+        l => l.replace("period-", "P"),
+    }
+}
+
+/// One cell of the scan.
+pub fn scan_cell(base: &Scenario, xi: f64, case: usize, steps: usize) -> Cell {
+    let (_, m_g, da, db) = CASES[case];
+    let mut labels = vec![];
+    for asym in ASYMMETRIES {
+        let mut sc = base.clone();
+        sc.set_parameter("xi", xi);
+        sc.set_parameter("m_G", m_g);
+        sc.forcing.delta2_a = da;
+        sc.forcing.delta2_b = db;
+        sc.asymmetry = asym;
+        let mut a = ModelVf::new(&sc.parameters).expect("model");
+        let mut b = ModelVf::new(&sc.parameters).expect("model");
+        let x0 = start_state(&a, &sc);
+        let r = run(
+            &sc,
+            &mut a,
+            x0,
+            Some(&mut b),
+            Method::Rk4 {
+                steps_per_period: steps,
+            },
+        );
+        let pts: Vec<[f64; NX]> = r.sections.iter().map(|s| s.1).collect();
+        let (regime, _) = classify(&pts, r.lyapunov);
+        labels.push(if r.failed.is_some() {
+            "F".to_string()
+        } else {
+            short(&regime.label())
+        });
+    }
+    Cell {
+        xi,
+        case,
+        label: labels.join(" "),
+    }
+}
+
+/// The whole scan on two threads; returns the cells and a Markdown table.
+pub fn scan(base: &Scenario, xis: &[f64], steps: usize) -> (Vec<Cell>, String) {
+    let jobs: Vec<(f64, usize)> = xis
+        .iter()
+        .flat_map(|&xi| (0..CASES.len()).map(move |c| (xi, c)))
+        .collect();
+    let mut cells: Vec<Cell> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..2)
+            .map(|k| {
+                let jobs = &jobs;
+                s.spawn(move || {
+                    jobs.iter()
+                        .skip(k)
+                        .step_by(2)
+                        .map(|&(xi, c)| scan_cell(base, xi, c, steps))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("scan thread"))
+            .collect()
+    });
+    cells.sort_by(|a, b| a.xi.total_cmp(&b.xi).then(a.case.cmp(&b.case)));
+    let mut t = String::from("| case |");
+    for xi in xis {
+        let _ = write!(t, " xi = {xi} |");
+    }
+    t.push_str("\n|---|");
+    for _ in xis {
+        t.push_str("---|");
+    }
+    t.push('\n');
+    for (c, case) in CASES.iter().enumerate() {
+        let _ = write!(t, "| {} |", case.0);
+        for xi in xis {
+            let cell = cells
+                .iter()
+                .find(|x| x.case == c && x.xi == *xi)
+                .expect("cell");
+            let _ = write!(t, " {} |", cell.label);
+        }
+        t.push('\n');
+    }
+    (cells, t)
+}
+
+/// Debug probe: one case with a small initial asymmetry; R_A, R_B min/max per second.
+pub fn probe(base: &Scenario, xi: f64, m_g: f64, da: f64, db: f64, asym: f64) {
+    let mut sc = base.clone();
+    sc.set_parameter("xi", xi);
+    sc.set_parameter("m_G", m_g);
+    sc.forcing.delta2_a = da;
+    sc.forcing.delta2_b = db;
+    sc.output_interval = 0.01;
+    let mut a = ModelVf::new(&sc.parameters).expect("model");
+    let mut x0 = start_state(&a, &sc);
+    x0[3] += asym;
+    let mut b = ModelVf::new(&sc.parameters).expect("model");
+    let r = run(
+        &sc,
+        &mut a,
+        x0,
+        Some(&mut b),
+        Method::Rk4 {
+            steps_per_period: 160,
+        },
+    );
+    for (t, x) in r.sections.iter().step_by(20) {
+        println!(
+            "sec t={t:.3} RA={:.7} RB={:.7} RAd={:.5} RBd={:.5} v={:.6} Phd={:.6}",
+            x[3], x[4], x[7], x[8], x[5], x[6]
+        );
+    }
+    let pts: Vec<[f64; NX]> = r.sections.iter().map(|s| s.1).collect();
+    println!(
+        "classify {:?} lyap {:?}",
+        classify(&pts, r.lyapunov),
+        r.lyapunov
+    );
+    for s in 0..(sc.stop_time as usize) {
+        let w: Vec<_> = r
+            .rows
+            .iter()
+            .filter(|w| w.t >= s as f64 && w.t < s as f64 + 1.0)
+            .collect();
+        let mm = |i: usize| {
+            w.iter().fold((f64::INFINITY, -f64::INFINITY), |m, w| {
+                (m.0.min(w.x[i]), m.1.max(w.x[i]))
+            })
+        };
+        let (a0, a1) = mm(3);
+        let (b0, b1) = mm(4);
+        println!(
+            "t={s:2} R_A [{a0:.4},{a1:.4}] R_B [{b0:.4},{b1:.4}] Phi {:.3}",
+            w[0].x[2]
+        );
+    }
+    println!("failed: {:?}", r.failed);
+}
