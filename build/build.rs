@@ -15,7 +15,8 @@ fn main() {
     println!("cargo:rerun-if-changed={XML}");
     println!("cargo:rerun-if-changed=src/fmi2/guid.rs");
     println!("cargo:rerun-if-changed=build/build.rs");
-    let guid = match fs::read_to_string(XML) {
+    let manifest = env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR");
+    let guid = match fs::read_to_string(Path::new(&manifest).join(XML)) {
         Ok(xml) => match guid::guid_of_xml(&xml) {
             Some(g) => g,
             None => {
