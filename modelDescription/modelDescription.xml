@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{b4f90b38-10ef-7cba-9e00-dc9cde83a780}"
+  guid="{cd33c3ac-659e-52ff-65aa-9f17ede2f3dd}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   generationTool="origami_robot 0.1.0"
   variableNamingConvention="structured"
@@ -994,30 +994,30 @@
       <Unknown index="27" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="28" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="29"/>
-      <Unknown index="30"/>
+      <Unknown index="30" dependencies="1 2 11 12" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
+      <Unknown index="32" dependencies="1 11" dependenciesKind="dependent dependent"/>
+      <Unknown index="33" dependencies="2 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="34" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="35" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="36" dependencies="11 12" dependenciesKind="dependent dependent"/>
       <Unknown index="37" dependencies="3 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="38" dependencies="4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
+      <Unknown index="39" dependencies="8 10 11 12" dependenciesKind="constant dependent dependent dependent"/>
+      <Unknown index="40" dependencies="9 10 11 12" dependenciesKind="constant dependent dependent dependent"/>
+      <Unknown index="41" dependencies="8 10 11 12" dependenciesKind="constant dependent dependent dependent"/>
+      <Unknown index="42" dependencies="9 10 11 12" dependenciesKind="constant dependent dependent dependent"/>
+      <Unknown index="43" dependencies="8 10 11 12" dependenciesKind="constant dependent dependent dependent"/>
+      <Unknown index="44" dependencies="9 10 11 12" dependenciesKind="constant dependent dependent dependent"/>
+      <Unknown index="45" dependencies="11 12" dependenciesKind="dependent dependent"/>
       <Unknown index="46" dependencies="11 12" dependenciesKind="dependent dependent"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
+      <Unknown index="47" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="48" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="3 4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="5 6 15 16" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="17" dependencies="10 13" dependenciesKind="dependent dependent"/>

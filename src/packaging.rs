@@ -7,8 +7,8 @@
 //! executable (`target/<profile>/` or `target/<profile>/deps/`).
 use crate::fmi2::guid::guid_attribute;
 use crate::variables::{
-    model_description_xml, start_value, Access, Causality, Defaults, Variable, DEFAULT_EXPERIMENT,
-    DRIVE_MODES, MODEL_IDENTIFIER, VARIABLES,
+    exact_output_names, model_description_xml, start_value, Access, Causality, Defaults, Variable,
+    DEFAULT_EXPERIMENT, DRIVE_MODES, MODEL_IDENTIFIER, VARIABLES,
 };
 use crate::GUID;
 use std::fmt::Write as _;
@@ -219,9 +219,8 @@ pub fn documentation_html() -> Result<String, crate::model::ModelError> {
          <li>A state outside the range where the origami cell exists (e.g. a radius outside \
          [<code>R_closed</code>, <code>R_open</code>]) makes <code>fmi2GetDerivatives</code> \
          return <code>fmi2Discard</code>: reduce the step size.</li>\n\
-         <li>Exact directional derivatives (dual numbers) of the state derivatives and of \
-         <code>theta</code>, <code>omega_A/B</code>, <code>tau_A/B_applied</code>, \
-         <code>half_track</code> with respect to states and inputs; FMU state get/set and \
+         <li>Exact directional derivatives (dual numbers) of the state derivatives and of the \
+         outputs {exact} with respect to states and inputs; FMU state get/set and \
          serialization are supported.</li>\n\
          <li>Default experiment: {t0} s to {t1} s, relative tolerance {tol}.</li>\n</ul>\n",
         id = MODEL_IDENTIFIER,
@@ -229,6 +228,11 @@ pub fn documentation_html() -> Result<String, crate::model::ModelError> {
         t0 = DEFAULT_EXPERIMENT.start_time,
         t1 = DEFAULT_EXPERIMENT.stop_time,
         tol = DEFAULT_EXPERIMENT.tolerance,
+        exact = exact_output_names()
+            .iter()
+            .map(|n| format!("<code>{n}</code>"))
+            .collect::<Vec<_>>()
+            .join(", "),
     );
     table(
         &mut o,

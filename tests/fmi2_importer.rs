@@ -303,7 +303,7 @@ fn square_directional_derivatives_through_the_importer() {
         let mut dd = [0.0; NX];
         me.get_directional_derivative(&unknowns, &knowns, &seed, &mut dd)
             .unwrap();
-        let (dx, _) = eval_dual(&r, &x, &u, &seed, &[0.0; NU]);
+        let dx = eval_dual(&r, &x, &u, &seed, &[0.0; NU]).dx;
         for i in 0..NX {
             assert_eq!(dd[i], dx[i].eps, "d der {i} / d x {k}");
         }

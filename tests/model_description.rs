@@ -197,3 +197,39 @@ fn the_fmi_crate_parses_the_xml() {
     assert_eq!(md.num_states(), NX);
     assert_eq!(md.model_variables.variables.len(), VARIABLES.len());
 }
+
+/// The dual-number outputs (used for directional derivatives and dependencies) must be the
+/// same functions as `Robot::outputs`: compare the values at random points, both drive modes.
+#[test]
+fn exact_outputs_equal_the_model_outputs() {
+    use OrigamiRobot::model::DriveMode;
+    use OrigamiRobot::variables::{eval_dual, sample_points, NU};
+    let mut compared = 0;
+    for mode in [DriveMode::Torque, DriveMode::Speed] {
+        let robot = Robot::new(RobotParams {
+            drive_mode: mode,
+            ..RobotParams::default()
+        })
+        .unwrap();
+        for (x, u) in sample_points(&robot, 20, 7 + mode as u64) {
+            let out = robot.outputs(&x, &u).unwrap();
+            let point = eval_dual(&robot, &x, &u, &[0.0; NX], &[0.0; NU]);
+            for v in VARIABLES {
+                if let Access::Output {
+                    get,
+                    exact: Some(f),
+                } = v.access
+                {
+                    let (a, b) = (get(&out), f(&robot, &point).re);
+                    assert!(
+                        (a - b).abs() <= 1e-13 * a.abs().max(b.abs()) + 1e-300,
+                        "{mode:?} {}: Robot::outputs {a} vs dual {b}",
+                        v.name
+                    );
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert!(compared >= 40 * 20);
+}

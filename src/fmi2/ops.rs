@@ -4,7 +4,9 @@ use super::instance::{FmiResult, Instance, Problem};
 use super::state::*;
 use super::types::*;
 use crate::model::{DriveMode, Robot, NX};
-use crate::variables::{by_vr, eval_dual, input_mut, input_ref, Access, Variable, NU, VARIABLES};
+use crate::variables::{
+    by_vr, eval_dual, exact_output_names, input_mut, input_ref, Access, Variable, NU, VARIABLES,
+};
 
 const OK: FmiResult = Ok(fmi2Status::fmi2OK);
 
@@ -301,9 +303,9 @@ impl Instance {
                 _ => {
                     return Err(Problem::error(format!(
                         "the directional derivative of {} (value reference {vr}) is not \
-                         available; supported unknowns: states, state derivatives, theta, \
-                         omega_A, omega_B, tau_A_applied, tau_B_applied, half_track",
-                        v.name
+                         available; supported unknowns: states, state derivatives, {}",
+                        v.name,
+                        exact_output_names().join(", ")
                     )))
                 }
             }
@@ -318,12 +320,12 @@ impl Instance {
         }
         // The real part must be valid (the same checks as fmi2GetDerivatives).
         self.derivatives()?;
-        let (dx, derived) = eval_dual(&self.robot, &self.x, &self.u, &seed_x, &seed_u);
+        let point = eval_dual(&self.robot, &self.x, &self.u, &seed_x, &seed_u);
         for (&vr, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
             *out = match VARIABLES[vr as usize].access {
                 Access::State(i) => seed_x[i],
-                Access::Derivative(i) => dx[i].eps,
-                Access::Output { exact: Some(f), .. } => f(&derived).eps,
+                Access::Derivative(i) => point.dx[i].eps,
+                Access::Output { exact: Some(f), .. } => f(&self.robot, &point).eps,
                 _ => unreachable!("checked above"),
             };
         }
