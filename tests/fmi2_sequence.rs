@@ -401,6 +401,11 @@ fn illegal_call_sequences_are_errors() {
         assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
         assert_eq!(f.set_states(&[0.1; NX]), fmi2Error);
         assert_eq!(fmi2Reset(f.c), fmi2OK);
+        // A meaningless tolerance is a warning (it is not used), a stop before the start an error.
+        assert_eq!(fmi2SetupExperiment(f.c, 1, -1.0, 0.0, 0, 0.0), fmi2Warning);
+        assert_eq!(f.last().category, "logStatusWarning");
+        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 1.0, 1, 0.5), fmi2Error);
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
         // A regular run works after the reset.
         f.to_continuous();
         assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2Error);

@@ -51,15 +51,23 @@ impl Instance {
                 )));
             }
         }
-        if let Some(t) = tolerance {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(Problem::error(format!("tolerance = {t} must be > 0")));
-            }
-        }
-        self.tolerance = tolerance;
         self.stop_time = stop;
         self.time = start;
-        OK
+        // The model has no internal solver: the tolerance is only recorded.
+        match tolerance {
+            Some(t) if !(t.is_finite() && t > 0.0) => {
+                self.tolerance = None;
+                self.log(
+                    fmi2Status::fmi2Warning,
+                    &format!("fmi2SetupExperiment: ignoring tolerance = {t} (must be > 0)"),
+                );
+                Ok(fmi2Status::fmi2Warning)
+            }
+            _ => {
+                self.tolerance = tolerance;
+                OK
+            }
+        }
     }
 
     pub fn enter_initialization_mode(&mut self) -> FmiResult {
