@@ -919,6 +919,22 @@ fn fmu_state_round_trip_is_bit_exact_and_blobs_are_validated() {
     assert!(msg.contains("magic"), "{msg}");
     let (st, _, _) = try_blob(&[]);
     assert_eq!(st, fmi2Error);
+    // GetFMUstate on an existing state updates it in place.
+    unsafe {
+        let mut st = null_mut();
+        assert_eq!(fmi2GetFMUstate(g.c, &mut st), fmi2OK);
+        let first_ptr = st;
+        let before = g.states();
+        euler(&g, 0.5, h, 10);
+        let later = g.states();
+        assert_eq!(fmi2GetFMUstate(g.c, &mut st), fmi2OK);
+        assert_eq!(st, first_ptr, "updated in place");
+        euler(&g, 0.6, h, 10);
+        assert_eq!(fmi2SetFMUstate(g.c, st), fmi2OK);
+        assert_eq!(g.states(), later);
+        assert_ne!(later, before);
+        assert_eq!(fmi2FreeFMUstate(g.c, &mut st), fmi2OK);
+    }
     // Freeing: the pointer is cleared, and a freed or foreign state is refused.
     unsafe {
         let stale = saved;
