@@ -22,12 +22,12 @@ const OK: Result<fmi2Status, Problem> = Ok(fmi2Status::fmi2OK);
 
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const libc::c_char {
-    fmi2TypesPlatform.as_ptr()
+    catch_unwind(|| fmi2TypesPlatform.as_ptr()).unwrap_or(std::ptr::null())
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> *const libc::c_char {
-    fmi2Version.as_ptr()
+    catch_unwind(|| fmi2Version.as_ptr()).unwrap_or(std::ptr::null())
 }
 
 fn decode_percent(s: &str) -> Option<Vec<u8>> {
