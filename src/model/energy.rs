@@ -1,7 +1,7 @@
 //! Energies (Eqs. 24-26), the terms of the power balance, and the outputs a user plots.
 use super::error::ModelError;
 use super::kinematics::roll_geometry;
-use super::math::Real;
+use super::math::{Real, Scalar};
 use super::robot::Robot;
 use super::state::{idx, Inputs, StateVec, NX};
 
@@ -66,13 +66,20 @@ pub struct Outputs {
 impl Robot {
     /// Kinetic energy nu' M nu / 2 [J].
     pub fn kinetic_energy(&self, x: &StateVec<Real>) -> Real {
+        self.kinetic_energy_of(x)
+    }
+
+    /// Kinetic energy for any scalar type (exact directional derivatives of `E_kin`).
+    pub fn kinetic_energy_of<S: Scalar>(&self, x: &StateVec<S>) -> S {
         let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
-        let wa = self.wheel.shape(r_a, self.p.sma.t_m);
-        let wb = self.wheel.shape(r_b, self.p.sma.t_m);
+        // The mass matrix does not depend on temperature; any T gives the same inertia.
+        let t = S::from(self.p.sma.t_m);
+        let wa = self.wheel.shape(r_a, t);
+        let wb = self.wheel.shape(r_b, t);
         let b = self.blocks(r_a, r_b, &wa.inertia, &wb.inertia);
         let (v, om, ra, rb) = (x[idx::V], x[idx::PHI_DOT], x[idx::R_A_DOT], x[idx::R_B_DOT]);
-        0.5 * (b.m[0] * v * v + 2.0 * b.m[1] * v * om + b.m[2] * om * om)
-            + 0.5 * (b.n[0] * ra * ra + 2.0 * b.n[1] * ra * rb + b.n[2] * rb * rb)
+        (b.m[0] * v * v + b.m[1] * v * om * 2.0 + b.m[2] * om * om) * 0.5
+            + (b.n[0] * ra * ra + b.n[1] * ra * rb * 2.0 + b.n[2] * rb * rb) * 0.5
     }
 
     /// Potential energy by part (Eq. 26) at temperatures T_A, T_B [J].
