@@ -116,7 +116,17 @@ pub fn build_fmu(out_dir: &Path) -> Result<PathBuf, String> {
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(fmu_file_name());
     // Write next to the target and rename, so that a reader never sees half an archive.
-    let tmp = out_dir.join(format!(".{}.{}.tmp", fmu_file_name(), std::process::id()));
+    // Unique per process, thread and call, so that concurrent builds never share a file.
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    let thread = format!("{:?}", std::thread::current().id());
+    let thread: String = thread.chars().filter(char::is_ascii_digit).collect();
+    let tmp = out_dir.join(format!(
+        ".{}.{}.{thread}.{nanos}.tmp",
+        fmu_file_name(),
+        std::process::id()
+    ));
     let result = write_zip(
         &tmp,
         &[
