@@ -199,7 +199,7 @@ def case_null_pointers(f, vr):
         # A wrong number of states is an error.
         "get_derivatives_wrong_nx": lambda c: L.fmi2GetDerivatives(c, reals(*[0.0] * 3), 3),
         # An unknown value reference is an error.
-        "get_real_bad_vr": lambda c: L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0)),
+        "get_real_bad_vr": lambda c: L.fmi2GetReal(c, vrs(vr["__unused__"]), 1, reals(0.0)),
     }
     out = each_on_a_fresh_instance(f, ok_checks, continuous_time=True)
     out.update(each_on_a_fresh_instance(f, error_checks, continuous_time=True))
@@ -219,7 +219,7 @@ def case_percent_logger(f, vr):
         L.fmi2FreeInstance(c)
     for key, call in {
         "set_time_before_init": lambda c: L.fmi2SetTime(c, 0.0),
-        "get_real_bad_vr": lambda c: L.fmi2GetReal(c, vrs(0xFFFFFFF0), 1, reals(0.0)),
+        "get_real_bad_vr": lambda c: L.fmi2GetReal(c, vrs(vr["__unused__"]), 1, reals(0.0)),
     }.items():
         c = f.instantiate(name=name)
         out["instantiated"] = c is not None

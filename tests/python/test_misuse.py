@@ -15,7 +15,10 @@ OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 
 @pytest.fixture(scope="session")
 def value_references(variables):
-    return {name: v.valueReference for name, v in variables.items()}
+    vrs = {name: v.valueReference for name, v in variables.items()}
+    # A value reference the model description does not use.
+    vrs["__unused__"] = max(vrs.values()) + 1000
+    return vrs
 
 
 def run_case(case, shared_library, md, extracted, value_references):
