@@ -154,12 +154,6 @@ impl Dopri5 {
         }
     }
 
-    /// Forget f(t, x) (call when the system changed discontinuously).
-    #[allow(dead_code)]
-    pub fn reset(&mut self) {
-        self.fsal = false;
-    }
-
     /// Integrate from (t, x) to exactly t_end, updating both.
     pub fn integrate_to<S: System>(
         &mut self,

@@ -147,6 +147,12 @@ pub fn run(fmu: &Path, scenario_path: &Path, out_dir: &Path) -> Result<(), Strin
     let unpacked = out_dir.join(format!("{}.fmu.d", sc.name));
     let md = importer::unpack(fmu, &unpacked)?;
     let lib = Library::load(&unpacked, &md)?;
+    if md.n_event_indicators > 0 {
+        eprintln!(
+            "warning: the FMU has {} event indicators; this runner does not locate state events",
+            md.n_event_indicators
+        );
+    }
     if lib.version() != "2.0" {
         return Err(format!(
             "fmi2GetVersion says {:?}, not \"2.0\"",
