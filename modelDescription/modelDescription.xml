@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{cd33c3ac-659e-52ff-65aa-9f17ede2f3dd}"
+  guid="{1e1f5556-6f26-882f-1885-efa95d1bb31a}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   generationTool="origami_robot 0.1.0"
   variableNamingConvention="structured"
@@ -993,9 +993,9 @@
       <Unknown index="26" dependencies="11 12" dependenciesKind="dependent dependent"/>
       <Unknown index="27" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="28" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="29"/>
+      <Unknown index="29" dependencies="11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="30" dependencies="1 2 11 12" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="31"/>
+      <Unknown index="31" dependencies="1 2 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="32" dependencies="1 11" dependenciesKind="dependent dependent"/>
       <Unknown index="33" dependencies="2 12" dependenciesKind="dependent dependent"/>
       <Unknown index="34" dependencies="11" dependenciesKind="dependent"/>

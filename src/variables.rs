@@ -459,7 +459,7 @@ pub static VARIABLES: &[Variable] = &[
         |o| o.omega_b,
         exact::omega_b
     ),
-    output!("E_kin", "J", "Kinetic energy", |o| o.e_kin),
+    output!("E_kin", "J", "Kinetic energy", |o| o.e_kin, exact::e_kin),
     output!(
         "E_pot",
         "J",
@@ -471,7 +471,8 @@ pub static VARIABLES: &[Variable] = &[
         "E_total",
         "J",
         "Total mechanical energy E_kin + E_pot",
-        |o| o.e_kin + o.e_pot
+        |o| o.e_kin + o.e_pot,
+        exact::e_total
     ),
     output!(
         "E_SMA_A",
@@ -914,6 +915,12 @@ pub mod exact {
     }
     pub fn e_bias_b(r: &Robot, p: &DualPoint) -> Dual64 {
         wheel_b(r, p).e_bias
+    }
+    pub fn e_kin(r: &Robot, p: &DualPoint) -> Dual64 {
+        r.kinetic_energy_of(&p.x)
+    }
+    pub fn e_total(r: &Robot, p: &DualPoint) -> Dual64 {
+        e_kin(r, p) + e_pot(r, p)
     }
     pub fn e_grav(r: &Robot, p: &DualPoint) -> Dual64 {
         p.derived.roll.h * (r.m_t() * r.params().g)

@@ -1064,13 +1064,13 @@ fn directional_derivatives_match_central_differences() {
                 }
             }
             // Unsupported unknowns and knowns are errors with a message.
-            let e_kin = vr_of("E_kin").unwrap();
+            let m_t = vr_of("m_t").unwrap();
             let mut out = 0.0;
             let st = unsafe {
-                fmi2GetDirectionalDerivative(f.c, &e_kin, 1, &knowns[0], 1, &1.0, &mut out)
+                fmi2GetDirectionalDerivative(f.c, &m_t, 1, &knowns[0], 1, &1.0, &mut out)
             };
             assert_eq!(st, fmi2Error);
-            assert!(f.last().message.contains("E_kin"));
+            assert!(f.last().message.contains("m_t"));
             unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
             f.to_continuous();
             let xi = vr_of("xi").unwrap();
