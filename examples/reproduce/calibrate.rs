@@ -29,6 +29,8 @@ pub struct Cell {
     pub case: usize,
     /// One regime per realisation (P<n> period-n, C chaotic, Q quasi-periodic, F failed).
     pub label: String,
+    /// Realisations whose regime is the paper's.
+    pub matches: usize,
 }
 
 fn start_state(vf: &ModelVf, sc: &Scenario) -> [f64; NX] {
@@ -48,7 +50,14 @@ fn start_state(vf: &ModelVf, sc: &Scenario) -> [f64; NX] {
 
 /// Imperfections (added to R_A's start) of the realisations of one scan cell: the regimes
 /// are multistable, so each cell is run from three nearby starts.
-pub const ASYMMETRIES: [f64; 3] = [1e-6, -1e-6, 3e-6];
+pub const ASYMMETRIES: [f64; 5] = [1e-6, -1e-6, 3e-6, -3e-6, 1e-5];
+
+/// The paper's regime for each case of [`CASES`]: chaotic (true) or periodic (false) in the
+/// steady state (Figs. 17-18, 21-22: delta2 = 0.5 period-2, 0, 1, 1.5 chaotic at m_G = 0.1, all
+/// periodic at m_G = 0.2; Fig. 25: periodic after transient chaos; Fig. 26: chaotic).
+pub const PAPER_CHAOTIC: [bool; 10] = [
+    true, false, true, true, false, true, false, false, false, false,
+];
 
 fn short(label: &str) -> String {
     match label {
@@ -63,6 +72,7 @@ fn short(label: &str) -> String {
 pub fn scan_cell(base: &Scenario, xi: f64, case: usize, steps: usize) -> Cell {
     let (_, m_g, da, db) = CASES[case];
     let mut labels = vec![];
+    let mut matches = 0;
     for asym in ASYMMETRIES {
         let mut sc = base.clone();
         sc.set_parameter("xi", xi);
@@ -84,6 +94,13 @@ pub fn scan_cell(base: &Scenario, xi: f64, case: usize, steps: usize) -> Cell {
         );
         let pts: Vec<[f64; NX]> = r.sections.iter().map(|s| s.1).collect();
         let (regime, _) = classify(&pts, r.lyapunov);
+        let chaotic = regime == crate::diag::Regime::Chaotic;
+        let periodic = regime.is_periodic();
+        if r.failed.is_none()
+            && ((PAPER_CHAOTIC[case] && chaotic) || (!PAPER_CHAOTIC[case] && periodic))
+        {
+            matches += 1;
+        }
         labels.push(if r.failed.is_some() {
             "F".to_string()
         } else {
@@ -94,6 +111,7 @@ pub fn scan_cell(base: &Scenario, xi: f64, case: usize, steps: usize) -> Cell {
         xi,
         case,
         label: labels.join(" "),
+        matches,
     }
 }
 
@@ -122,7 +140,11 @@ pub fn scan(base: &Scenario, xis: &[f64], steps: usize) -> (Vec<Cell>, String) {
             .collect()
     });
     cells.sort_by(|a, b| a.xi.total_cmp(&b.xi).then(a.case.cmp(&b.case)));
-    let mut t = String::from("| case |");
+    let mut t = format!(
+        "{} s, sections over {}-{} s, realisations with R_A start + {:?} m; P<n> period-n, \
+         C chaotic, Q quasi-periodic, F failed\n\n| case (paper) |",
+        base.stop_time, base.transient, base.window_end, ASYMMETRIES
+    );
     for xi in xis {
         let _ = write!(t, " xi = {xi} |");
     }
@@ -132,7 +154,12 @@ pub fn scan(base: &Scenario, xis: &[f64], steps: usize) -> (Vec<Cell>, String) {
     }
     t.push('\n');
     for (c, case) in CASES.iter().enumerate() {
-        let _ = write!(t, "| {} |", case.0);
+        let _ = write!(
+            t,
+            "| {} ({}) |",
+            case.0,
+            if PAPER_CHAOTIC[c] { "C" } else { "P" }
+        );
         for xi in xis {
             let cell = cells
                 .iter()
@@ -142,6 +169,16 @@ pub fn scan(base: &Scenario, xis: &[f64], steps: usize) -> (Vec<Cell>, String) {
         }
         t.push('\n');
     }
+    t.push_str("| **match with the paper** |");
+    for xi in xis {
+        let m: usize = cells
+            .iter()
+            .filter(|c| c.xi == *xi)
+            .map(|c| c.matches)
+            .sum();
+        let _ = write!(t, " **{m}/{}** |", CASES.len() * ASYMMETRIES.len());
+    }
+    t.push('\n');
     (cells, t)
 }
 

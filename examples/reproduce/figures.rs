@@ -536,7 +536,8 @@ fn patches(ctx: &Ctx, name: &str, numbers: [u32; 5]) -> Result<String, String> {
         let _ = writeln!(
             out,
             "delta2 = {d2}: A on soil {} s; B on soil {} s; final heading {:.1} deg; final radii \
-             {:.4} / {:.4} m; 12-18 s: {} ({} distinct Poincare points, lambda = {:.2} 1/s){}",
+             {:.4} / {:.4} m; 12-18 s: {} ({} distinct Poincare points, {} at 2 pi/200 s, lambda = \
+             {:.2} 1/s){}",
             enter(&|w| w.in_a),
             enter(&|w| w.in_b),
             heading_change(r),
@@ -544,6 +545,10 @@ fn patches(ctx: &Ctx, name: &str, numbers: [u32; 5]) -> Result<String, String> {
             r.rows.last().map_or(f64::NAN, |w| w.x[ix::R_B]),
             regime.label(),
             npts,
+            crate::diag::distinct_points(
+                &r.half_sections.iter().map(|s| s.1).collect::<Vec<_>>(),
+                10_000
+            ),
             r.lyapunov.unwrap_or(f64::NAN),
             failed_note(r)
         );
@@ -719,7 +724,7 @@ fn fig23(ctx: &Ctx) -> Result<String, String> {
     let r24 = par_runs(ctx.fmu, &c24, true, 1.0)?;
     let colors = [BLACK, ORANGE, BLUE, RED];
     let mut p24 = Panel::new("paths of G (26.3 s at 2 m/s)", "X_G [m]", "Y_G [m]");
-    let mut rr = Panel::new("R_A - R_B", "t [s]", "R_A - R_B [m]");
+    let mut rr = Panel::new("heading", "t [s]", "Phi [deg]");
     for (k, ((rho, label), r)) in picks.iter().zip(&r24).enumerate() {
         let (regime, n) = regime_of(r);
         let lab = format!("{label}: {}", regime.label());
@@ -759,6 +764,24 @@ fn fig23(ctx: &Ctx) -> Result<String, String> {
     );
     out.push_str(&ctx.save("fig24", &svg)?);
     Ok(out)
+}
+
+/// The regime of the last 20 Poincaré samples and, when it is periodic, the end of the
+/// transient: the last sample farther than 1e-4 m (weighted) from all of the final samples.
+fn transient(r: &Run) -> (Regime, usize, f64) {
+    let pts = section_points(r);
+    let tail = &pts[pts.len().saturating_sub(20)..];
+    let (tail_regime, tail_n) = classify(tail, None);
+    let mut transient_end = f64::NAN;
+    if tail_regime.is_periodic() {
+        transient_end = 0.0;
+        for (k, p) in pts.iter().enumerate() {
+            if !tail.iter().any(|q| crate::sim::distance(p, q) < 1e-4) {
+                transient_end = r.sections[k].0;
+            }
+        }
+    }
+    (tail_regime, tail_n, transient_end)
 }
 
 /// Figs. 25, 26: asymmetric forcing; radii, phase portraits, path, radius manifold.
@@ -805,18 +828,7 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
     path = path.with(Series::dashed(&format!("{last:.0}-{tend:.0} s"), RED, fx, fy).width(2.5));
     // Transient: the last Poincaré sample farther than 1e-4 m (weighted) from every one of the
     // final 20 samples' distinct points.
-    let pts = section_points(&r);
-    let tail = &pts[pts.len().saturating_sub(20)..];
-    let (tail_regime, tail_n) = classify(tail, None);
-    let mut transient_end = f64::NAN;
-    if tail_regime.is_periodic() {
-        transient_end = 0.0;
-        for (k, p) in pts.iter().enumerate() {
-            if !tail.iter().any(|q| crate::sim::distance(p, q) < 1e-4) {
-                transient_end = r.sections[k].0;
-            }
-        }
-    }
+    let (tail_regime, tail_n, transient_end) = transient(&r);
     let split = if transient_end.is_finite() {
         transient_end
     } else {
@@ -867,6 +879,15 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
         .map(|w| (w.x[ix::R_A] - w.x[ix::R_B]).abs())
         .fold(0.0, f64::max);
     let sync_t = synchronisation_time(&times(&r), &col(&r, |w| w.x[ix::R_A] - w.x[ix::R_B]), 0.005);
+    // The same run sampled at the period of the 200 rad/s component, 2 pi / 200 s, over the
+    // last 10 s: a period-1 orbit of the 2 pi / 100 map shows as period-2 there.
+    let half: Vec<[f64; NX]> = r
+        .half_sections
+        .iter()
+        .filter(|s| s.0 > tend - 10.0)
+        .map(|s| s.1)
+        .collect();
+    let (half_regime, half_n) = classify(&half, None);
     let f = sc.forcing;
     let svg = svg::render(
         &format!(
@@ -886,12 +907,55 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
         "last 20 Poincare samples: {} ({tail_n} distinct); transient ends at {transient_end:.2} s \
          (last sample off the final cycle); |R_A - R_B| < 5 mm from {sync_t:.2} s; max |R_A - R_B| \
          over the last 5 s {max_diff_end:.5} m; lambda over 0-10 s {l_first:.2} 1/s, over the last \
-         10 s {l_last:.2} 1/s; whole run {:.2} 1/s; final heading {:.1} deg{}",
+         10 s {l_last:.2} 1/s; whole run {:.2} 1/s; final heading {:.1} deg{}; sampled every \
+         2 pi/200 s over the last 10 s: {} ({half_n} distinct points)",
         tail_regime.label(),
         r.lyapunov.unwrap_or(f64::NAN),
         heading_change(&r),
-        failed_note(&r)
+        failed_note(&r),
+        half_regime.label()
     );
+    // Realisations: 120 s runs from slightly different starts and at a tenfold tighter
+    // tolerance; the transient length is a random variable of the fractal basin boundary.
+    let mut reals = vec![];
+    let mut labels = vec![];
+    for (asym, tol) in [
+        (0.0, 1.0),
+        (1e-6, 1.0),
+        (-1e-6, 1.0),
+        (1e-5, 1.0),
+        (0.0, 0.1),
+        (1e-6, 0.1),
+    ] {
+        let mut c = sc.clone();
+        c.stop_time = if ctx.quick { 40.0 } else { 120.0 };
+        c.window_end = c.stop_time;
+        c.output_interval = 0.5;
+        c.lyapunov = false;
+        c.asymmetry = asym;
+        reals.push(c);
+        labels.push(format!("R_A + {asym:e} m, tol x {tol}"));
+    }
+    let tols: Vec<f64> = vec![1.0, 1.0, 1.0, 1.0, 0.1, 0.1];
+    let rr: Vec<Result<Run, String>> = std::thread::scope(|sc2| {
+        let hs: Vec<_> = reals
+            .iter()
+            .zip(&tols)
+            .map(|(c, &tol)| sc2.spawn(move || run_fmu(ctx.fmu, c, false, tol)))
+            .collect();
+        hs.into_iter().map(|h| h.join().expect("thread")).collect()
+    });
+    let _ = writeln!(out, "realisations ({} s each):", reals[0].stop_time);
+    for (l, r) in labels.iter().zip(rr) {
+        let r = r?;
+        let (g, n, te) = transient(&r);
+        let _ = writeln!(
+            out,
+            "  {l}: final {} ({n} distinct of the last 20 samples), transient ends at {te:.2} s{}",
+            g.label(),
+            failed_note(&r)
+        );
+    }
     Ok(out)
 }
 

@@ -6,7 +6,8 @@
 //! * `[parameters]`: FMU parameters set before initialisation, Real or Integer
 //!   (`drive_mode = 2`, `xi = 0.6`, `m_G = 0.2`);
 //! * `[start]`: Real start values of states (`v = 2.0`);
-//! * `[inputs]`: constant Real inputs (`v_ref = 2.0`, `tau_A = 0.0141`);
+//! * `[inputs]`: constant Real inputs (`v_ref = 2.0`, `tau_A = 0.0141`; a constant `F_A`, `F_B`
+//!   is added to the soil force);
 //! * `[profile]`: `time = [...]` and arrays of the same length for T_A, T_B (piecewise linear,
 //!   held constant outside);
 //! * `[forcing]`: the soil force `F_i = delta1 sin(omega1 t + rho) + delta2_i sin(omega2 t + rho)`
@@ -340,10 +341,8 @@ impl Scenario {
             }
         }
         for (name, _) in &self.inputs {
-            if !["v_ref", "tau_A", "tau_B", "T_A", "T_B"].contains(&name.as_str()) {
-                return Err(format!(
-                    "input {name}: F_A, F_B come from [forcing]; T_A, T_B may be constant"
-                ));
+            if !["v_ref", "tau_A", "tau_B", "T_A", "T_B", "F_A", "F_B"].contains(&name.as_str()) {
+                return Err(format!("input {name} is not an input of the FMU"));
             }
         }
         if self.forcing.place == Where::Patches && self.patches.is_empty() {

@@ -66,6 +66,9 @@ pub struct Run {
     pub rows: Vec<Row>,
     /// Stroboscopic samples (t, state) at k * section_period in [transient, window_end].
     pub sections: Vec<(f64, [f64; NX])>,
+    /// The same at every half section period (2 pi / 200 s by default: the period of the
+    /// 200 rad/s component alone).
+    pub half_sections: Vec<(f64, [f64; NX])>,
     /// Largest Lyapunov exponent [1/s] over [transient, window_end], when asked.
     pub lyapunov: Option<f64>,
     /// ln(d / d0) of each renormalisation period, with the period's end time.
@@ -86,6 +89,8 @@ struct Terrain<'a> {
     tau_b: f64,
     t_a: f64,
     t_b: f64,
+    f_a: f64,
+    f_b: f64,
 }
 
 impl<'a> Terrain<'a> {
@@ -97,6 +102,8 @@ impl<'a> Terrain<'a> {
             tau_b: sc.input("tau_B", 0.0),
             t_a: sc.input("T_A", 288.0),
             t_b: sc.input("T_B", 288.0),
+            f_a: sc.input("F_A", 0.0),
+            f_b: sc.input("F_B", 0.0),
         }
     }
 
@@ -127,8 +134,8 @@ impl<'a> Terrain<'a> {
             t_b: self.sc.profile_at("T_B", t, self.t_b),
             tau_a: self.tau_a,
             tau_b: self.tau_b,
-            f_a: force(in_a && f.place != Where::None, true),
-            f_b: force(in_b && f.place != Where::None, false),
+            f_a: self.f_a + force(in_a && f.place != Where::None, true),
+            f_b: self.f_b + force(in_b && f.place != Where::None, false),
             v_ref: self.v_ref,
         };
         Ok((u, in_a, in_b))
@@ -264,10 +271,13 @@ pub fn run(
     let mut times: Vec<f64> = vec![];
     let n_out = (sc.stop_time / sc.output_interval + 1e-9).floor() as usize;
     times.extend((1..=n_out).map(|k| k as f64 * sc.output_interval));
-    let k0 = (sc.transient / p - 1e-9).ceil() as usize;
-    let k1 = (sc.window_end / p + 1e-9).floor() as usize;
-    let sec_times: Vec<f64> = (k0.max(1)..=k1).map(|k| k as f64 * p).collect();
-    times.extend(&sec_times);
+    // Half-period instants k p / 2; the even ones are the sections proper.
+    let k0 = (2.0 * sc.transient / p - 1e-9).ceil() as usize;
+    let k1 = (2.0 * sc.window_end / p + 1e-9).floor() as usize;
+    let sec_times: Vec<(f64, bool)> = (k0.max(1)..=k1)
+        .map(|k| (k as f64 * p / 2.0, k % 2 == 0))
+        .collect();
+    times.extend(sec_times.iter().map(|s| s.0));
     times.extend(sc.breakpoints());
     times.push(sc.stop_time);
     times.retain(|&t| t > 0.0 && t <= sc.stop_time + 1e-12);
@@ -335,8 +345,12 @@ pub fn run(
             }
         }
         t = t1;
-        if sec_iter.peek().is_some_and(|&&ts| (ts - t).abs() < 1e-9) {
-            sec_iter.next();
+        let mut full_section = false;
+        if sec_iter.peek().is_some_and(|&&ts| (ts.0 - t).abs() < 1e-9) {
+            full_section = sec_iter.next().is_some_and(|s| s.1);
+            out.half_sections.push((t, x));
+        }
+        if full_section {
             out.sections.push((t, x));
             if vf2.is_some() {
                 match x2.as_mut() {

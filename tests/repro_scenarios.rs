@@ -1,0 +1,226 @@
+//! The reproduction's scenario files and regimes, through the packaged FMU and the `fmi` crate
+//! importer (the same master code as `cargo run --release --example reproduce`).
+//!
+//! * every file in `scenarios/` loads, and a 0.5 s prefix of its first case runs through the FMU;
+//! * with the calibrated parameters (scenarios/calibration.toml: speed mode 2 m/s, 288 K, soil
+//!   force on both wheels all the time, R_A start + 1e-6 m, Poincaré sections over 20-30 s),
+//!   the regimes found in docs/REPRODUCTION.md hold: m_G = 0.1 kg with delta2 = 1.5 N is
+//!   chaotic, m_G = 0.1 kg with delta2 = 0.5 N is chaotic too (the paper says period-2: a
+//!   documented mismatch), and m_G = 0.2 kg with delta2 = 0.5 N is periodic.
+#![allow(dead_code)]
+
+#[path = "../examples/reproduce/calibrate.rs"]
+mod calibrate;
+#[path = "../examples/reproduce/diag.rs"]
+mod diag;
+#[path = "../examples/reproduce/fmu.rs"]
+mod fmu;
+#[path = "../examples/reproduce/model.rs"]
+mod model;
+#[path = "../examples/reproduce/scenario.rs"]
+mod scenario;
+#[path = "../examples/reproduce/sim.rs"]
+mod sim;
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use diag::{classify, Regime};
+use fmu::{Fmu, Inputs, NX};
+use scenario::Scenario;
+use sim::{run, Method, Run};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Pack the FMU once (into its own folder, so that other tests writing target/fmu do not race
+/// with us) and load it.
+fn fmu() -> &'static Fmu {
+    static FMU: OnceLock<Fmu> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let dir = OrigamiRobot::packaging::default_fmu_dir()
+            .expect("target dir")
+            .with_file_name("fmu-repro-test");
+        let path = OrigamiRobot::packaging::build_fmu(&dir).unwrap_or_else(|e| {
+            panic!(
+                "cannot build the FMU for the reproduction tests: {e}\n\
+                 (run `cargo build --release` first, or see NOTES-fmi.md)"
+            )
+        });
+        Fmu::load(&path).unwrap_or_else(|e| panic!("cannot load {}: {e}", path.display()))
+    })
+}
+
+fn run_case(sc: &Scenario, lyapunov: bool) -> Run {
+    let u0 = Inputs {
+        v_ref: sc.input("v_ref", 0.0),
+        ..Default::default()
+    };
+    let f = fmu();
+    let mut a = f
+        .instantiate("test", &sc.parameters, &sc.start, &u0)
+        .expect("instantiate");
+    let mut b = lyapunov.then(|| {
+        f.instantiate("perturbed", &sc.parameters, &sc.start, &u0)
+            .expect("instantiate")
+    });
+    let mut x0: [f64; NX] = a.x0;
+    x0[fmu::ix::R_A] += sc.asymmetry;
+    let r = run(
+        sc,
+        &mut a,
+        x0,
+        b.as_mut().map(|p| p as &mut dyn sim::Vf),
+        Method::Dopri { tol_factor: 1.0 },
+    );
+    a.terminate().expect("terminate");
+    r
+}
+
+fn scenario_files() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("scenarios"))
+        .expect("scenarios/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_scenario_loads_and_a_prefix_runs_through_the_fmu() {
+    let files = scenario_files();
+    assert!(
+        files.len() >= 12,
+        "expected the reproduction scenarios, got {files:?}"
+    );
+    for path in &files {
+        let sc = Scenario::load(path).unwrap_or_else(|e| panic!("{e}"));
+        let cases = sc.cases();
+        assert!(!cases.is_empty());
+        let mut first = cases[0].1.clone();
+        first.stop_time = 0.5;
+        first.window_end = 0.5;
+        first.transient = first.transient.min(0.25);
+        first.output_interval = first.output_interval.min(0.05);
+        let r = run_case(&first, false);
+        assert!(r.failed.is_none(), "{}: {:?}", path.display(), r.failed);
+        let last = r.rows.last().expect("rows");
+        assert!(
+            (last.t - 0.5).abs() < 1e-9,
+            "{}: ends at {}",
+            path.display(),
+            last.t
+        );
+        assert!(last.x.iter().all(|v| v.is_finite()));
+        // The speed servo holds 2 m/s where the scenario asks for it.
+        if sc.parameter("drive_mode") == Some(2.0) && sc.input("v_ref", 0.0) == 2.0 {
+            assert!(
+                (last.x[fmu::ix::V] - 2.0).abs() < 0.05,
+                "{}",
+                path.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn parser_rejects_bad_files() {
+    assert!(Scenario::parse("stop_time = 1\n[forcing]\nwhere = \"patches\"\n").is_err());
+    assert!(Scenario::parse("stop_time = 1\n[terrain]\npatch1 = [1, 0, 0, 1]\n").is_err());
+    assert!(Scenario::parse("stop_time = 1\n[sweep]\nkey = \"rho\"\n").is_err());
+    assert!(Scenario::parse("stop_time = 1\n[analysis]\ntransient = 2\n").is_err());
+    let sc = Scenario::parse(
+        "stop_time = 10\n[profile]\ntime = [0, 2, 3, 6, 10]\nT_A = [288, 288, 360, 360, 288]\n\
+         [sweep]\nkey = \"plateau\"\nplateau_index = 2\nvalues = [1, 5]\n",
+    )
+    .unwrap();
+    let c = sc.cases();
+    assert_eq!(c[0].1.profile_time, vec![0.0, 2.0, 3.0, 4.0, 8.0]);
+    assert_eq!(c[1].1.profile_time, vec![0.0, 2.0, 3.0, 8.0, 12.0]);
+}
+
+/// The terrain: a wheel is forced only while its contact point is inside a patch.
+#[test]
+fn soil_force_acts_only_on_the_patch() {
+    let sc = Scenario::parse(
+        "stop_time = 2.0\noutput_interval = 0.01\n[parameters]\ndrive_mode = 2\n[start]\nv = 2.0\n\
+         [inputs]\nv_ref = 2.0\n[forcing]\nwhere = \"patches\"\ndelta2_A = 0.5\ndelta2_B = 0.5\n\
+         [terrain]\npatch1 = [1.0, 2.0, 0.0, 1.0]\n",
+    )
+    .unwrap();
+    // The patch covers only the left half-plane y > 0: wheel A (left) is on it between x = 1
+    // and 2 m, wheel B never.
+    let r = run_case(&sc, false);
+    assert!(r.failed.is_none(), "{:?}", r.failed);
+    let on_a: Vec<f64> = r.rows.iter().filter(|w| w.in_a).map(|w| w.t).collect();
+    assert!(r.rows.iter().all(|w| !w.in_b));
+    assert!(!on_a.is_empty());
+    let (t0, t1) = (on_a[0], on_a[on_a.len() - 1]);
+    assert!(
+        (t0 - 0.5).abs() < 0.02 && (t1 - 1.0).abs() < 0.02,
+        "{t0} {t1}"
+    );
+    // Wheel A oscillates on the patch, B stays (nearly) still.
+    let spread = |i: usize, a: f64, b: f64| {
+        let v: Vec<f64> = r
+            .rows
+            .iter()
+            .filter(|w| w.t > a && w.t < b)
+            .map(|w| w.x[i])
+            .collect();
+        v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+    };
+    assert!(spread(fmu::ix::R_A, 0.6, 1.0) > 1e-3);
+    assert!(spread(fmu::ix::R_B, 0.6, 1.0) < spread(fmu::ix::R_A, 0.6, 1.0) / 5.0);
+}
+
+fn regime(m_g: f64, d2: f64) -> (Regime, usize, f64) {
+    let mut sc = Scenario::load(&root().join("scenarios/calibration.toml")).expect("load");
+    sc.set_parameter("m_G", m_g);
+    sc.forcing.delta2_a = d2;
+    sc.forcing.delta2_b = d2;
+    let r = run_case(&sc, true);
+    assert!(r.failed.is_none(), "{:?}", r.failed);
+    let pts: Vec<[f64; NX]> = r.sections.iter().map(|s| s.1).collect();
+    assert!(pts.len() > 150, "{} Poincaré samples", pts.len());
+    let (g, n) = classify(&pts, r.lyapunov);
+    (g, n, r.lyapunov.unwrap())
+}
+
+#[test]
+fn calibrated_regimes() {
+    let sc = Scenario::load(&root().join("scenarios/calibration.toml")).expect("load");
+    assert_eq!(
+        sc.parameter("xi"),
+        Some(1.0),
+        "the calibrated xi changed: update the docs"
+    );
+    let (g, n, l) = regime(0.1, 1.5);
+    assert_eq!(g, Regime::Chaotic, "delta2 = 1.5: {n} points, lambda {l}");
+    assert!(l > 5.0 && n > 50, "delta2 = 1.5: {n} points, lambda {l}");
+    let (g, n, l) = regime(0.1, 0.5);
+    assert_eq!(g, Regime::Chaotic, "delta2 = 0.5: {n} points, lambda {l}");
+    let (g, n, l) = regime(0.2, 0.5);
+    assert!(
+        g.is_periodic(),
+        "m_G = 0.2, delta2 = 0.5: {g:?}, {n} points, lambda {l}"
+    );
+    assert!(l < 0.0, "m_G = 0.2, delta2 = 0.5: lambda {l}");
+}
+
+#[test]
+fn thresholds_tell_periodic_from_chaotic() {
+    // A synthetic period-2 sequence and a scattered one.
+    let p = |r: f64| {
+        let mut x = [0.0; NX];
+        x[fmu::ix::R_A] = r;
+        x
+    };
+    let two: Vec<[f64; NX]> = (0..40).map(|k| p(0.13 + 0.001 * (k % 2) as f64)).collect();
+    assert_eq!(classify(&two, Some(-2.0)).0, Regime::Period(2));
+    let many: Vec<[f64; NX]> = (0..40).map(|k| p(0.10 + 0.0007 * k as f64)).collect();
+    assert_eq!(classify(&many, Some(10.0)).0, Regime::Chaotic);
+    assert_eq!(classify(&many, Some(-1.0)).0, Regime::QuasiPeriodic);
+}
