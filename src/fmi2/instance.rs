@@ -3,7 +3,7 @@
 use super::fmu_state::FmuState;
 use super::state::ModelState;
 use super::types::*;
-use crate::model::{Inputs, ModelError, Outputs, Real, Robot, RobotParams, StateVec, NX};
+use crate::model::{Derived, Inputs, ModelError, Outputs, Real, Robot, RobotParams, StateVec, NX};
 use crate::variables::{Defaults, LOG_CATEGORIES};
 use std::ffi::CString;
 
@@ -151,6 +151,8 @@ impl Logger {
 #[derive(Default)]
 pub struct Cache {
     pub dx: Option<StateVec<Real>>,
+    /// What the model returned with `dx` (applied torques, spin rates, roll geometry).
+    pub derived: Option<Derived<Real>>,
     pub outputs: Option<Outputs>,
     /// Number of derivative and output evaluations (for tests of the caching).
     pub evaluations: u64,
@@ -243,7 +245,7 @@ impl Instance {
         if self.cache.dx.is_none() {
             let mut dx = [0.0; NX];
             self.cache.evaluations += 1;
-            self.robot.derivatives(&self.x, &self.u, &mut dx)?;
+            let derived = self.robot.derivatives(&self.x, &self.u, &mut dx)?;
             if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
                 return Err(Problem::discard(format!(
                     "the derivative of state {} is not finite ({}) at this state",
@@ -251,6 +253,7 @@ impl Instance {
                 )));
             }
             self.cache.dx = Some(dx);
+            self.cache.derived = Some(derived);
         }
         Ok(self.cache.dx.as_ref().expect("just computed"))
     }
@@ -259,7 +262,9 @@ impl Instance {
     pub fn outputs(&mut self) -> Result<&Outputs, Problem> {
         if self.cache.outputs.is_none() {
             self.cache.output_evaluations += 1;
-            let o = self.robot.outputs(&self.x, &self.u)?;
+            self.derivatives()?;
+            let d = self.cache.derived.expect("set with the derivatives");
+            let o = self.robot.outputs_with(&self.x, &self.u, &d);
             self.cache.outputs = Some(o);
         }
         Ok(self.cache.outputs.as_ref().expect("just computed"))

@@ -2,7 +2,7 @@
 use super::error::ModelError;
 use super::kinematics::roll_geometry;
 use super::math::{Real, Scalar};
-use super::robot::Robot;
+use super::robot::{Derived, Robot};
 use super::state::{idx, Inputs, StateVec, NX};
 
 /// Potential energy split by part [J].
@@ -129,6 +129,12 @@ impl Robot {
     pub fn outputs(&self, x: &StateVec<Real>, u: &Inputs<Real>) -> Result<Outputs, ModelError> {
         let mut dx = [0.0; NX];
         let d = self.derivatives(x, u, &mut dx)?;
+        Ok(self.outputs_with(x, u, &d))
+    }
+
+    /// The outputs from what [`Robot::derivatives`] returned at the same state and inputs (no
+    /// second evaluation of the equations of motion).
+    pub fn outputs_with(&self, x: &StateVec<Real>, u: &Inputs<Real>, d: &Derived<Real>) -> Outputs {
         let pot = self.potential_parts(x, u.t_a, u.t_b);
         let pb = self.power_balance(x, u, [d.tau_a, d.tau_b], [0.0, 0.0]);
         let (sphi, cphi) = x[idx::PHI].sin_cos();
@@ -136,7 +142,7 @@ impl Robot {
         let w = d.roll.w;
         let wa = self.wheel.shape(x[idx::R_A], u.t_a);
         let wb = self.wheel.shape(x[idx::R_B], u.t_b);
-        Ok(Outputs {
+        Outputs {
             theta: d.roll.theta,
             omega_a: d.omega_a,
             omega_b: d.omega_b,
@@ -156,6 +162,6 @@ impl Robot {
             p_motor: pb.motor,
             p_soil: pb.soil,
             p_diss: pb.dissipated,
-        })
+        }
     }
 }
