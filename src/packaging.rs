@@ -200,6 +200,58 @@ fn table(out: &mut String, title: &str, vars: &[(usize, &Variable)], d: &Default
     out.push_str("</table>\n");
 }
 
+/// The variable table of the README (Markdown), from the variable table; a test keeps the
+/// README's copy between `<!-- variables:begin -->` and `<!-- variables:end -->` current.
+pub fn variables_markdown() -> Result<String, crate::model::ModelError> {
+    let d = Defaults::new()?;
+    let mut o = String::new();
+    let groups: [(&str, &dyn Fn(&Variable) -> bool); 5] = [
+        ("Inputs", &|v| v.causality() == Causality::Input),
+        (
+            "Continuous states (also outputs; `initial=\"exact\"`)",
+            &|v| matches!(v.access, Access::State(_)),
+        ),
+        ("Outputs", &|v| matches!(v.access, Access::Output { .. })),
+        (
+            "Parameters (fixed: set them before the end of initialization)",
+            &|v| v.causality() == Causality::Parameter,
+        ),
+        ("Calculated parameters", &|v| {
+            matches!(v.access, Access::Calculated(_))
+        }),
+    ];
+    for (title, pick) in groups {
+        let _ = writeln!(
+            o,
+            "**{title}**\n\n| name | unit | start / value | description |\n|---|---|---|---|"
+        );
+        for v in VARIABLES.iter().filter(|v| pick(v)) {
+            let start = match v.access {
+                Access::Calculated(f) => format!("{:.6}", f(&d.robot)),
+                Access::Output { .. } => String::new(),
+                _ => start_value(v, &d).unwrap_or_default(),
+            };
+            let _ = writeln!(
+                o,
+                "| `{}` | {} | {} | {} |",
+                v.name,
+                v.unit,
+                start,
+                v.description.replace('|', "\\|")
+            );
+        }
+        o.push('\n');
+    }
+    o.push_str("`drive_mode`: ");
+    let modes: Vec<String> = DRIVE_MODES
+        .iter()
+        .map(|(m, name, desc)| format!("{} = `{name}` ({desc})", *m as i32))
+        .collect();
+    o.push_str(&modes.join("; "));
+    o.push('\n');
+    Ok(o)
+}
+
 /// `documentation/index.html` of the FMU, from the variable table.
 pub fn documentation_html() -> Result<String, crate::model::ModelError> {
     let d = Defaults::new()?;
