@@ -205,7 +205,8 @@ fn table(out: &mut String, title: &str, vars: &[(usize, &Variable)], d: &Default
 pub fn variables_markdown() -> Result<String, crate::model::ModelError> {
     let d = Defaults::new()?;
     let mut o = String::new();
-    let groups: [(&str, &dyn Fn(&Variable) -> bool); 5] = [
+    type Pick<'a> = &'a dyn Fn(&Variable) -> bool;
+    let groups: [(&str, Pick); 5] = [
         ("Inputs", &|v| v.causality() == Causality::Input),
         (
             "Continuous states (also outputs; `initial=\"exact\"`)",

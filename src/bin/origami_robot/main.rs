@@ -10,7 +10,6 @@
 
 mod euler;
 mod importer;
-mod integrator;
 mod plot;
 mod scenario;
 mod scenario_run;

@@ -5,9 +5,9 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::importer::{self, CallError, Instance, Library, ModelDescription, DISCARD};
-use crate::integrator::{Dopri5, EvalError, Options, System};
 use crate::plot::{Panel, Series};
 use crate::scenario::Scenario;
+use OrigamiRobot::integrate::{Dopri5, EvalError, Options, System};
 
 /// The FMU seen as an ODE: every evaluation sets time, the profiled inputs and the states,
 /// then reads the derivatives (the order fmpy and other importers use).

@@ -1,16 +1,6 @@
-//! Time integrators for the model and for FMU masters: an error-controlled Dormand–Prince
-//! 5(4) pair with dense output at chosen times, and the classical fixed-step RK4 the paper
-//! used (Sec. 4.3). Written for this project; coefficients from Dormand & Prince (1980).
-
-/// Statistics of one integration.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Stats {
-    pub accepted: usize,
-    pub rejected: usize,
-    /// Steps refused by the right-hand side (e.g. a state outside the model's range).
-    pub discarded: usize,
-    pub evaluations: usize,
-}
+//! Convenience front ends on fixed-size states: [`dopri5`] (closures over the [`Dopri5`]
+//! engine) and the classical fixed-step RK4 step the paper used (Sec. 4.3).
+use super::dopri5::{Dopri5, EvalError, Failure, Options, Stats, System};
 
 /// Why an integration stopped early.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,135 +38,78 @@ impl Default for Tolerances {
     }
 }
 
-const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
-const A: [[f64; 6]; 7] = [
-    [0.0; 6],
-    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [
-        19372.0 / 6561.0,
-        -25360.0 / 2187.0,
-        64448.0 / 6561.0,
-        -212.0 / 729.0,
-        0.0,
-        0.0,
-    ],
-    [
-        9017.0 / 3168.0,
-        -355.0 / 33.0,
-        46732.0 / 5247.0,
-        49.0 / 176.0,
-        -5103.0 / 18656.0,
-        0.0,
-    ],
-    [
-        35.0 / 384.0,
-        0.0,
-        500.0 / 1113.0,
-        125.0 / 192.0,
-        -2187.0 / 6784.0,
-        11.0 / 84.0,
-    ],
-];
-/// Error weights: 5th-order minus embedded 4th-order weights.
-const E: [f64; 7] = [
-    71.0 / 57600.0,
-    0.0,
-    -71.0 / 16695.0,
-    71.0 / 1920.0,
-    -17253.0 / 339200.0,
-    22.0 / 525.0,
-    -1.0 / 40.0,
-];
-
-/// Integrate y' = f(t, y) from t0 to t_end with the Dormand–Prince 5(4) pair. `f` may refuse
-/// a point (returning `Err`), which rejects the step and halves it, as an FMU's fmi2Discard
-/// asks. After every accepted step, `observe(t, y)` is called; it returns false to stop.
-pub fn dopri5<const N: usize, E: Clone>(
-    mut f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+/// Integrate y' = f(t, y) from t0 to t_end with the Dormand–Prince 5(4) pair of
+/// [`Dopri5`]. `f` may refuse a point (returning `Err`), which rejects the step and retries it
+/// shorter, as an FMU's fmi2Discard asks. After every accepted step, `observe(t, y)` is called;
+/// it returns false to stop.
+pub fn dopri5<const N: usize, E>(
+    f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
     t0: f64,
     y0: [f64; N],
     t_end: f64,
     tol: Tolerances,
-    mut observe: impl FnMut(f64, &[f64; N]) -> bool,
+    observe: impl FnMut(f64, &[f64; N]) -> bool,
 ) -> Result<([f64; N], Stats), IntegrationError<E>> {
-    let mut st = Stats::default();
-    let mut t = t0;
-    let mut y = y0;
-    let mut k = [[0.0; N]; 7];
-    f(t, &y, &mut k[0]).map_err(|error| IntegrationError::Rhs { t, error })?;
-    st.evaluations += 1;
-    let mut h = tol.h0.min(tol.h_max).min((t_end - t0).abs().max(tol.h_min));
-    let mut yt = [0.0; N];
-    let mut y_new = [0.0; N];
-    while t < t_end {
-        if t + h > t_end {
-            h = t_end - t;
-        }
-        // Stages 2..7 (stage 7 is the first stage of the next step: FSAL).
-        let mut refused = false;
-        for s in 1..7 {
-            for i in 0..N {
-                let mut acc = 0.0;
-                for (j, kj) in k.iter().enumerate().take(s) {
-                    acc += A[s][j] * kj[i];
-                }
-                yt[i] = y[i] + h * acc;
-            }
-            st.evaluations += 1;
-            let (head, tail) = k.split_at_mut(s);
-            let _ = head;
-            if f(t + C[s] * h, &yt, &mut tail[0]).is_err() {
-                refused = true;
-                break;
-            }
-            if s == 6 {
-                y_new = yt;
-            }
-        }
-        if refused {
-            st.discarded += 1;
-            h *= 0.25;
-            if h < tol.h_min {
-                return Err(IntegrationError::StepSizeUnderflow { t });
-            }
-            continue;
-        }
-        let mut err = 0.0;
-        for i in 0..N {
-            let mut e = 0.0;
-            for (s, ks) in k.iter().enumerate() {
-                e += E[s] * ks[i];
-            }
-            let sc = tol.atol + tol.rtol * y[i].abs().max(y_new[i].abs());
-            let r = h * e / sc;
-            err += r * r;
-        }
-        let err = (err / N as f64).sqrt();
-        if err <= 1.0 || h <= tol.h_min {
-            t += h;
-            y = y_new;
-            k[0] = k[6];
-            st.accepted += 1;
-            if !observe(t, &y) {
-                return Err(IntegrationError::Stopped { t });
-            }
-            let fac = if err == 0.0 {
-                5.0
-            } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+    struct Closures<F, O, E> {
+        f: F,
+        observe: O,
+        last_error: Option<E>,
+        stopped: bool,
+    }
+    impl<const N: usize, E, F, O> System for (Closures<F, O, E>, [(); N])
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+        O: FnMut(f64, &[f64; N]) -> bool,
+    {
+        fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), EvalError> {
+            let (x, dx): (&[f64; N], &mut [f64; N]) = match (x.try_into(), dx.try_into()) {
+                (Ok(x), Ok(dx)) => (x, dx),
+                _ => return Err(EvalError::Fatal("state of the wrong length".into())),
             };
-            h = (h * fac).min(tol.h_max);
-        } else {
-            st.rejected += 1;
-            h *= (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
-            if h < tol.h_min {
-                return Err(IntegrationError::StepSizeUnderflow { t });
+            (self.0.f)(t, x, dx).map_err(|e| {
+                self.0.last_error = Some(e);
+                EvalError::Discard("refused by the right-hand side".into())
+            })
+        }
+        fn accepted(&mut self, t: f64, x: &[f64]) -> Result<(), EvalError> {
+            let x: &[f64; N] = x
+                .try_into()
+                .map_err(|_| EvalError::Fatal("length".into()))?;
+            if (self.0.observe)(t, x) {
+                Ok(())
+            } else {
+                self.0.stopped = true;
+                Err(EvalError::Fatal("stopped by the observer".into()))
             }
         }
     }
-    Ok((y, st))
+    let mut sys = (
+        Closures {
+            f,
+            observe,
+            last_error: None,
+            stopped: false,
+        },
+        [(); N],
+    );
+    let options = Options {
+        rtol: tol.rtol,
+        atol: tol.atol,
+        h_init: tol.h0,
+        h_min: tol.h_min,
+        h_max: tol.h_max,
+    };
+    let mut ig = Dopri5::new(N, options);
+    let (mut t, mut y) = (t0, y0);
+    match ig.integrate_to(&mut sys, &mut t, &mut y, t_end) {
+        Ok(()) => Ok((y, ig.stats)),
+        Err(Failure::StepSizeUnderflow { t, .. }) => Err(IntegrationError::StepSizeUnderflow { t }),
+        Err(Failure::Fatal { t, .. }) if sys.0.stopped => Err(IntegrationError::Stopped { t }),
+        Err(Failure::Fatal { t, message }) => match sys.0.last_error.take() {
+            Some(error) => Err(IntegrationError::Rhs { t, error }),
+            None => panic!("integration failed without an error of the right-hand side: {message}"),
+        },
+    }
 }
 
 /// One classical RK4 step of size h.

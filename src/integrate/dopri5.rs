@@ -52,14 +52,15 @@ impl Default for Options {
 /// Counts of the work done.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Stats {
-    pub evaluations: u64,
-    pub accepted: u64,
-    pub rejected: u64,
-    pub discarded: u64,
+    pub evaluations: usize,
+    pub accepted: usize,
+    pub rejected: usize,
+    /// Steps refused by the system (e.g. a state outside the model's range).
+    pub discarded: usize,
 }
 
 #[derive(Debug, Clone)]
-pub enum IntegrationError {
+pub enum Failure {
     StepSizeUnderflow {
         t: f64,
         h: f64,
@@ -71,17 +72,17 @@ pub enum IntegrationError {
     },
 }
 
-impl std::fmt::Display for IntegrationError {
+impl std::fmt::Display for Failure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            IntegrationError::StepSizeUnderflow { t, h, last_discard } => {
+            Failure::StepSizeUnderflow { t, h, last_discard } => {
                 write!(f, "step size underflow at t = {t} (h = {h:e})")?;
                 if let Some(why) = last_discard {
                     write!(f, "; last discard: {why}")?;
                 }
                 Ok(())
             }
-            IntegrationError::Fatal { t, message } => write!(f, "at t = {t}: {message}"),
+            Failure::Fatal { t, message } => write!(f, "at t = {t}: {message}"),
         }
     }
 }
@@ -161,7 +162,7 @@ impl Dopri5 {
         t: &mut f64,
         x: &mut [f64],
         t_end: f64,
-    ) -> Result<(), IntegrationError> {
+    ) -> Result<(), Failure> {
         let o = self.options;
         let mut last_discard = None;
         let mut just_rejected = false;
@@ -179,7 +180,7 @@ impl Dopri5 {
                 h = remaining;
             }
             if h < o.h_min {
-                return Err(IntegrationError::StepSizeUnderflow {
+                return Err(Failure::StepSizeUnderflow {
                     t: *t,
                     h,
                     last_discard,
@@ -192,11 +193,10 @@ impl Dopri5 {
                     self.k.swap(0, 6);
                     *t = t_new;
                     self.stats.accepted += 1;
-                    sys.accepted(t_new, x)
-                        .map_err(|e| IntegrationError::Fatal {
-                            t: t_new,
-                            message: eval_message(e),
-                        })?;
+                    sys.accepted(t_new, x).map_err(|e| Failure::Fatal {
+                        t: t_new,
+                        message: eval_message(e),
+                    })?;
                     let fac = if err == 0.0 {
                         5.0
                     } else {
@@ -226,7 +226,7 @@ impl Dopri5 {
                     just_rejected = true;
                 }
                 Err(EvalError::Fatal(message)) => {
-                    return Err(IntegrationError::Fatal { t: *t, message });
+                    return Err(Failure::Fatal { t: *t, message });
                 }
             }
         }
@@ -299,8 +299,8 @@ fn eval_message(e: EvalError) -> String {
     }
 }
 
-fn fatal_or_discard_at_start(t: f64, e: EvalError) -> IntegrationError {
-    IntegrationError::Fatal {
+fn fatal_or_discard_at_start(t: f64, e: EvalError) -> Failure {
+    Failure::Fatal {
         t,
         message: format!("the initial point is not acceptable: {}", eval_message(e)),
     }
@@ -388,9 +388,6 @@ mod tests {
         let e = ig
             .integrate_to(&mut Never, &mut t, &mut x, 1.0)
             .unwrap_err();
-        assert!(
-            matches!(e, IntegrationError::StepSizeUnderflow { .. }),
-            "{e}"
-        );
+        assert!(matches!(e, Failure::StepSizeUnderflow { .. }), "{e}");
     }
 }
