@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{1e1f5556-6f26-882f-1885-efa95d1bb31a}"
+  guid="{d2dac330-b85b-bb95-e83c-b22c977a82de}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   generationTool="origami_robot 0.1.0"
   variableNamingConvention="structured"
@@ -636,7 +636,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="N.s/m" start="0.1"/>
+      <Real unit="N.s/m" start="1.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable

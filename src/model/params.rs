@@ -189,7 +189,7 @@ impl Default for RobotParams {
             bias: BiasSpringParams::default(),
             wheel: WheelParams::default(),
             chassis: ChassisParams::default(),
-            xi: 0.1,
+            xi: 1.0,
             xi_w: 0.001,
             g: 9.81,
             drive_mode: DriveMode::Torque,
