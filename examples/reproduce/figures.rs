@@ -289,7 +289,33 @@ fn fig12(ctx: &Ctx) -> Result<String, String> {
         360.0,
     );
     let mut s = ctx.save("fig12", &svg)?;
+    let mut s0 = String::new();
     let tau0 = sp.rows[1].rec.tau_a;
+    let at = |r: &Run, tt: f64| {
+        r.rows
+            .iter()
+            .min_by(|a, b| (a.t - tt).abs().total_cmp(&(b.t - tt).abs()))
+            .map_or((f64::NAN, f64::NAN, f64::NAN), |w| {
+                (w.rec.tau_a, w.rec.tau_b, w.x[ix::V])
+            })
+    };
+    let (ta5, tb5, _) = at(sp, 5.5);
+    let (_, _, v5) = at(tq, 5.5);
+    let (ta13, tb13, _) = at(sp, 13.5);
+    let len = |r: &Run| {
+        r.rows
+            .windows(2)
+            .map(|w| (w[1].rec.x_g - w[0].rec.x_g).hypot(w[1].rec.y_g - w[0].rec.y_g))
+            .sum::<f64>()
+    };
+    let _ = writeln!(
+        s0,
+        "speed-driven torques at 5.5 s (A hot) {ta5:.5} / {tb5:.5} N.m, at 13.5 s (B hot) \
+         {ta13:.5} / {tb13:.5} N.m; torque-driven speed at 5.5 s {v5:.3} m/s; path lengths \
+         {:.2} m (speed) and {:.2} m (torque)",
+        len(sp),
+        len(tq)
+    );
     let tau_max = col(sp, |w| w.rec.tau_a).into_iter().fold(0.0, f64::max);
     let v_min = col(tq, |w| w.x[ix::V])
         .into_iter()
@@ -306,6 +332,7 @@ fn fig12(ctx: &Ctx) -> Result<String, String> {
         final_heading(tq),
         failed_note(tq)
     );
+    s.push_str(&s0);
     Ok(s)
 }
 
@@ -792,12 +819,15 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
         sc.window_end = 30.0;
     }
     let r = run_fmu(ctx.fmu, &sc, sc.lyapunov, 1.0)?;
-    let t = times(&r);
     let tend = sc.stop_time;
     let last = tend - 5.0;
-    let radii = Panel::new("(a) wheel radii", "t [s]", "R [m]")
-        .with(Series::line("R_A", BLUE, t.clone(), col(&r, |w| w.x[ix::R_A])).width(0.6))
-        .with(Series::line("R_B", RED, t.clone(), col(&r, |w| w.x[ix::R_B])).width(0.6));
+    // Every 4th row (8 ms) for the long views: 60 s do not fit 30 000 points per line.
+    let thin = |f: &dyn Fn(&crate::sim::Row) -> f64| -> Vec<f64> {
+        r.rows.iter().step_by(4).map(f).collect()
+    };
+    let radii = Panel::new("(a) wheel radii (every 8 ms)", "t [s]", "R [m]")
+        .with(Series::line("R_A", BLUE, thin(&|w| w.t), thin(&|w| w.x[ix::R_A])).width(0.6))
+        .with(Series::line("R_B", RED, thin(&|w| w.t), thin(&|w| w.x[ix::R_B])).width(0.6));
     let fin: Vec<&crate::sim::Row> = r.rows.iter().filter(|w| w.t >= last).collect();
     let phase = Panel::new(
         &format!("(b) phase portraits, {last:.0}-{tend:.0} s"),
@@ -834,7 +864,7 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
     } else {
         last
     };
-    let tr: Vec<&crate::sim::Row> = r.rows.iter().filter(|w| w.t < split).collect();
+    let tr: Vec<&crate::sim::Row> = r.rows.iter().step_by(4).filter(|w| w.t < split).collect();
     let st: Vec<&crate::sim::Row> = r.rows.iter().filter(|w| w.t >= split).collect();
     let (lo, hi) = (0.075, 0.16);
     let manifold = Panel::new("(d) radius space", "R_A [m]", "R_B [m]")
@@ -849,7 +879,11 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
         )
         .with(
             Series::line(
-                "after the transient",
+                if transient_end.is_finite() {
+                    "after the transient"
+                } else {
+                    "last 5 s (the transient did not end)"
+                },
                 RED,
                 st.iter().map(|w| w.x[ix::R_A]).collect(),
                 st.iter().map(|w| w.x[ix::R_B]).collect(),
@@ -985,7 +1019,8 @@ fn regimes(ctx: &Ctx) -> Result<String, String> {
     let xi = base.parameter("xi").unwrap_or(f64::NAN);
     let mut out = format!(
         "FMU, Dormand-Prince, xi = {xi} N.s/m, 30 s, sections over 20-30 s, R_A start + 1e-6 m \
-         ({wall:.1} s):\n\n| case | rtol 1e-8 | rtol 1e-9 | same class |\n|---|---|---|---|\n"
+         ({wall:.1} s); last column: distinct points when sampled every 2 pi/200 s (rtol 1e-8):\n\n\
+         | case | rtol 1e-8 | rtol 1e-9 | same class | 2 pi/200 points |\n|---|---|---|---|---|\n"
     );
     for ((label, ra), rb) in rows.iter().zip(&a).zip(&b) {
         let (ga, na) = regime_of(ra);
@@ -993,14 +1028,18 @@ fn regimes(ctx: &Ctx) -> Result<String, String> {
         let same = std::mem::discriminant(&ga) == std::mem::discriminant(&gb);
         let _ = writeln!(
             out,
-            "| {label} | {} ({na} pts, λ = {:.2}){} | {} ({nb} pts, λ = {:.2}){} | {} |",
+            "| {label} | {} ({na} pts, λ = {:.2}){} | {} ({nb} pts, λ = {:.2}){} | {} | {} |",
             ga.label(),
             ra.lyapunov.unwrap_or(f64::NAN),
             failed_note(ra),
             gb.label(),
             rb.lyapunov.unwrap_or(f64::NAN),
             failed_note(rb),
-            if same { "yes" } else { "no" }
+            if same { "yes" } else { "no" },
+            crate::diag::distinct_points(
+                &ra.half_sections.iter().map(|s| s.1).collect::<Vec<_>>(),
+                10_000
+            )
         );
     }
     std::fs::create_dir_all(&ctx.out).map_err(|e| e.to_string())?;

@@ -289,8 +289,8 @@ fn panel(o: &mut String, p: &Panel, ox: f64, oy: f64, w: f64, h: f64, id: usize)
                         continue;
                     }
                     let (qx, qy) = (px(x), py(y));
-                    // Thin out points closer than 0.3 px to the last one drawn.
-                    if pen && (qx - last.0).abs() < 0.3 && (qy - last.1).abs() < 0.3 {
+                    // Thin out points closer than 0.6 px to the last one drawn.
+                    if pen && (qx - last.0).abs() < 0.6 && (qy - last.1).abs() < 0.6 {
                         continue;
                     }
                     let _ = write!(d, "{}{qx:.1},{qy:.1} ", if pen { "L" } else { "M" });
@@ -310,8 +310,11 @@ fn panel(o: &mut String, p: &Panel, ox: f64, oy: f64, w: f64, h: f64, id: usize)
             }
             Style::Points => {
                 let _ = write!(o, "<g fill=\"{}\">", s.color);
+                // One circle per half pixel is enough.
+                let mut seen = std::collections::HashSet::new();
                 for (&x, &y) in s.x.iter().zip(&s.y) {
-                    if x.is_finite() && y.is_finite() {
+                    let key = ((px(x) * 2.0).round() as i64, (py(y) * 2.0).round() as i64);
+                    if x.is_finite() && y.is_finite() && seen.insert(key) {
                         let _ = write!(
                             o,
                             "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{}\"/>",
