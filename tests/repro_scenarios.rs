@@ -4,9 +4,10 @@
 //! * every file in `scenarios/` loads, and a 0.5 s prefix of its first case runs through the FMU;
 //! * with the calibrated parameters (scenarios/calibration.toml: speed mode 2 m/s, 288 K, soil
 //!   force on both wheels all the time, R_A start + 1e-6 m, Poincaré sections over 20-30 s),
-//!   the regimes found in docs/REPRODUCTION.md hold: m_G = 0.1 kg with delta2 = 1.5 N is
-//!   chaotic, m_G = 0.1 kg with delta2 = 0.5 N is chaotic too (the paper says period-2: a
-//!   documented mismatch), and m_G = 0.2 kg with delta2 = 0.5 N is periodic.
+//!   the regimes found in docs/REPRODUCTION.md hold in at least 3 of 5 nearby starts:
+//!   m_G = 0.1 kg with delta2 = 1.5 N is chaotic, m_G = 0.1 kg with delta2 = 0.5 N is chaotic
+//!   too (the paper says period-2: a documented mismatch), and m_G = 0.2 kg with delta2 = 0.5 N
+//!   is periodic (in at least 4 of 5).
 #![allow(dead_code)]
 
 #[path = "../examples/reproduce/calibrate.rs"]
@@ -176,19 +177,52 @@ fn soil_force_acts_only_on_the_patch() {
     assert!(spread(fmu::ix::R_B, 0.6, 1.0) < spread(fmu::ix::R_A, 0.6, 1.0) / 5.0);
 }
 
-fn regime(m_g: f64, d2: f64) -> (Regime, usize, f64) {
-    let mut sc = Scenario::load(&root().join("scenarios/calibration.toml")).expect("load");
-    sc.set_parameter("m_G", m_g);
-    sc.forcing.delta2_a = d2;
-    sc.forcing.delta2_b = d2;
-    let r = run_case(&sc, true);
-    assert!(r.failed.is_none(), "{:?}", r.failed);
-    let pts: Vec<[f64; NX]> = r.sections.iter().map(|s| s.1).collect();
-    assert!(pts.len() > 150, "{} Poincaré samples", pts.len());
-    let (g, n) = classify(&pts, r.lyapunov);
-    (g, n, r.lyapunov.unwrap())
+/// The regimes of the five realisations (R_A start + calibrate::ASYMMETRIES) of one case of
+/// the calibration setting, through the FMU, on two threads.
+fn regimes(m_g: f64, d2: f64) -> Vec<(Regime, usize, f64)> {
+    let base = Scenario::load(&root().join("scenarios/calibration.toml")).expect("load");
+    let cases: Vec<Scenario> = calibrate::ASYMMETRIES
+        .iter()
+        .map(|&a| {
+            let mut sc = base.clone();
+            sc.set_parameter("m_G", m_g);
+            sc.forcing.delta2_a = d2;
+            sc.forcing.delta2_b = d2;
+            sc.asymmetry = a;
+            sc
+        })
+        .collect();
+    let runs: Vec<Run> = std::thread::scope(|s| {
+        let hs: Vec<_> = (0..2)
+            .map(|k| {
+                let cases = &cases;
+                s.spawn(move || {
+                    cases
+                        .iter()
+                        .skip(k)
+                        .step_by(2)
+                        .map(|c| run_case(c, true))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        hs.into_iter()
+            .flat_map(|h| h.join().expect("thread"))
+            .collect()
+    });
+    runs.iter()
+        .map(|r| {
+            assert!(r.failed.is_none(), "{:?}", r.failed);
+            let pts: Vec<[f64; NX]> = r.sections.iter().map(|s| s.1).collect();
+            assert!(pts.len() > 150, "{} Poincaré samples", pts.len());
+            let (g, n) = classify(&pts, r.lyapunov);
+            (g, n, r.lyapunov.unwrap())
+        })
+        .collect()
 }
 
+/// The calibrated regimes, as statements about five nearby starts (single chaotic runs are
+/// realisations: any rounding change in the FMU can move one of them across the basin boundary).
 #[test]
 fn calibrated_regimes() {
     let sc = Scenario::load(&root().join("scenarios/calibration.toml")).expect("load");
@@ -197,17 +231,41 @@ fn calibrated_regimes() {
         Some(1.0),
         "the calibrated xi changed: update the docs"
     );
-    let (g, n, l) = regime(0.1, 1.5);
-    assert_eq!(g, Regime::Chaotic, "delta2 = 1.5: {n} points, lambda {l}");
-    assert!(l > 5.0 && n > 50, "delta2 = 1.5: {n} points, lambda {l}");
-    let (g, n, l) = regime(0.1, 0.5);
-    assert_eq!(g, Regime::Chaotic, "delta2 = 0.5: {n} points, lambda {l}");
-    let (g, n, l) = regime(0.2, 0.5);
+    let count = |v: &[(Regime, usize, f64)], f: &dyn Fn(&Regime) -> bool| {
+        v.iter().filter(|r| f(&r.0)).count()
+    };
+    // m_G = 0.1 kg, delta2 = 1.5 N: chaotic (paper: chaotic).
+    let r = regimes(0.1, 1.5);
     assert!(
-        g.is_periodic(),
-        "m_G = 0.2, delta2 = 0.5: {g:?}, {n} points, lambda {l}"
+        count(&r, &|g| *g == Regime::Chaotic) >= 3,
+        "delta2 = 1.5: {r:?}"
     );
-    assert!(l < 0.0, "m_G = 0.2, delta2 = 0.5: lambda {l}");
+    for (g, n, l) in &r {
+        if *g == Regime::Chaotic {
+            assert!(*l > 5.0 && *n > 50, "delta2 = 1.5: {n} points, lambda {l}");
+        }
+    }
+    // m_G = 0.1 kg, delta2 = 0.5 N: mostly chaotic too (paper: period-2; documented mismatch).
+    let r = regimes(0.1, 0.5);
+    assert!(
+        count(&r, &|g| *g == Regime::Chaotic) >= 3,
+        "delta2 = 0.5: {r:?}"
+    );
+    // m_G = 0.2 kg, delta2 = 0.5 N: periodic (paper: period-2) in at least 4 of 5 (a start
+    // 1e-5 m off may still be on the chaotic transient at 20-30 s), with lambda ~ -1.5 1/s.
+    let r = regimes(0.2, 0.5);
+    assert!(
+        count(&r, &|g| g.is_periodic()) >= 4,
+        "m_G = 0.2, delta2 = 0.5: {r:?}"
+    );
+    for (g, _, l) in &r {
+        if g.is_periodic() {
+            assert!(
+                (-2.0..-1.0).contains(l),
+                "m_G = 0.2, delta2 = 0.5: lambda {l}"
+            );
+        }
+    }
 }
 
 #[test]

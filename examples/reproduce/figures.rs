@@ -228,26 +228,33 @@ fn fig12(ctx: &Ctx) -> Result<String, String> {
         ],
     );
     let mut panels = vec![path];
-    for (title, r) in [("(b) speed-driven", sp), ("(c) torque-driven", tq)] {
+    for (letters, title, r) in [
+        (["(b)", "(c)"], "speed-driven", sp),
+        (["(d)", "(e)"], "torque-driven", tq),
+    ] {
         let t = times(r);
         panels.push(
-            Panel::new(&format!("{title}: wheel torques"), "t [s]", "tau [N.m]")
-                .with(Series::line(
-                    "tau_A",
-                    BLUE,
-                    t.clone(),
-                    col(r, |w| w.rec.tau_a),
-                ))
-                .with(Series::dashed(
-                    "tau_B",
-                    RED,
-                    t.clone(),
-                    col(r, |w| w.rec.tau_b),
-                )),
+            Panel::new(
+                &format!("{} {title}: wheel torques", letters[0]),
+                "t [s]",
+                "tau [N.m]",
+            )
+            .with(Series::line(
+                "tau_A",
+                BLUE,
+                t.clone(),
+                col(r, |w| w.rec.tau_a),
+            ))
+            .with(Series::dashed(
+                "tau_B",
+                RED,
+                t.clone(),
+                col(r, |w| w.rec.tau_b),
+            )),
         );
         panels.push(
             Panel::new(
-                &format!("{title}: wheel spin rates"),
+                &format!("{} {title}: wheel spin rates", letters[1]),
                 "t [s]",
                 "omega [rad/s]",
             )
@@ -267,7 +274,7 @@ fn fig12(ctx: &Ctx) -> Result<String, String> {
     }
     let t = times(tq);
     panels.push(
-        Panel::new("forward speed v", "t [s]", "v [m/s]")
+        Panel::new("(f) forward speed v", "t [s]", "v [m/s]")
             .with(Series::line(
                 "speed-driven",
                 BLACK,
@@ -1041,6 +1048,34 @@ fn regimes(ctx: &Ctx) -> Result<String, String> {
                 10_000
             )
         );
+    }
+    // The exponent must not depend on the separation d0 (linear regime): the chaotic
+    // delta2 = 1.5 case and the periodic m_G = 0.2, delta2 = 0.5 case at three d0.
+    let mut dcases = vec![];
+    for k in [3usize, 7] {
+        let (_, m_g, da, db) = crate::calibrate::CASES[k];
+        for d0 in [1e-6, 1e-7, 1e-8] {
+            let mut c = base.clone();
+            c.set_parameter("m_G", m_g);
+            c.forcing.delta2_a = da;
+            c.forcing.delta2_b = db;
+            c.asymmetry = crate::calibrate::ASYMMETRIES[0];
+            c.lyapunov_d0 = d0;
+            dcases.push(c);
+        }
+    }
+    let dr = par_runs(ctx.fmu, &dcases, true, 1.0)?;
+    let _ = writeln!(
+        out,
+        "\nLyapunov exponent [1/s] against the separation d0 = 1e-6, 1e-7, 1e-8 m:\n"
+    );
+    for (k, chunk) in dr.chunks(3).enumerate() {
+        let label = crate::calibrate::CASES[[3usize, 7][k]].0;
+        let v: Vec<String> = chunk
+            .iter()
+            .map(|r| format!("{:.2}", r.lyapunov.unwrap_or(f64::NAN)))
+            .collect();
+        let _ = writeln!(out, "* {label}: {}", v.join(", "));
     }
     std::fs::create_dir_all(&ctx.out).map_err(|e| e.to_string())?;
     std::fs::write(

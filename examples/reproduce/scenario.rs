@@ -22,7 +22,8 @@
 //! * `[analysis]`: `transient` [s] (Poincaré sections start there), `window_end` [s]
 //!   (default: stop_time), `section_period` [s] (default 2 pi / 100), `lyapunov` (0 or 1),
 //!   `asymmetry` [m] (added to R_A's start value: a real robot is never exactly symmetric,
-//!   and the symmetric motion can be unstable to antisymmetric perturbations).
+//!   and the symmetric motion can be unstable to antisymmetric perturbations), `lyapunov_d0`
+//!   [m] (separation of the two trajectories of the Lyapunov estimate, default 1e-7).
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -98,6 +99,8 @@ pub struct Scenario {
     pub lyapunov: bool,
     /// Imperfection added to R_A's start value [m] (breaks the exact left-right symmetry).
     pub asymmetry: f64,
+    /// Initial (and renormalised) separation of the Lyapunov estimate [m].
+    pub lyapunov_d0: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -212,6 +215,7 @@ impl Scenario {
             section_period: 2.0 * std::f64::consts::PI / 100.0,
             lyapunov: false,
             asymmetry: 0.0,
+            lyapunov_d0: crate::sim::LYAP_D0,
         };
         let mut sweep_key = None;
         let mut sweep_values = None;
@@ -295,6 +299,7 @@ impl Scenario {
                 ("analysis", "section_period") => sc.section_period = num(&v)?,
                 ("analysis", "lyapunov") => sc.lyapunov = num(&v)? != 0.0,
                 ("analysis", "asymmetry") => sc.asymmetry = num(&v)?,
+                ("analysis", "lyapunov_d0") => sc.lyapunov_d0 = num(&v)?,
                 (s, k) => return Err(format!("line {n}: unknown key {k:?} in [{s}]")),
             }
         }
@@ -347,6 +352,9 @@ impl Scenario {
         }
         if self.forcing.place == Where::Patches && self.patches.is_empty() {
             return Err("forcing where = \"patches\" needs [terrain] patches".into());
+        }
+        if !(self.lyapunov_d0 > 0.0 && self.lyapunov_d0 < 1e-3) {
+            return Err("lyapunov_d0 must be in (0, 1e-3) m".into());
         }
         if !(self.transient >= 0.0 && self.transient < self.window_end)
             || self.window_end > self.stop_time + 1e-12

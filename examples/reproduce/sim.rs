@@ -253,7 +253,8 @@ pub fn distance(a: &[f64; NX], b: &[f64; NX]) -> f64 {
         .sqrt()
 }
 
-/// Initial separation of the two trajectories of the Lyapunov estimate [m].
+/// Default initial separation of the two trajectories of the Lyapunov estimate [m]
+/// (`[analysis] lyapunov_d0`).
 pub const LYAP_D0: f64 = 1e-7;
 
 /// Run one scenario case. `vf2` (a second, identical instance) enables the Lyapunov exponent.
@@ -265,6 +266,7 @@ pub fn run(
     method: Method,
 ) -> Run {
     let terrain = Terrain::new(sc);
+    let d0 = sc.lyapunov_d0;
     let mut out = Run::default();
     let p = sc.section_period;
     // Event times: outputs, sections, profile kinks.
@@ -356,20 +358,20 @@ pub fn run(
                 match x2.as_mut() {
                     None => {
                         let mut y = x;
-                        y[ix::R_A] += LYAP_D0;
+                        y[ix::R_A] += d0;
                         x2 = Some(y);
                     }
                     Some(y) => {
                         let d = distance(&x, y);
-                        lyap_sum += (d / LYAP_D0).ln();
-                        out.lyap_log.push((t, (d / LYAP_D0).ln()));
+                        lyap_sum += (d / d0).ln();
+                        out.lyap_log.push((t, (d / d0).ln()));
                         lyap_time += p;
                         // Renormalise: back to distance d0 along the current separation;
                         // the neutral coordinates (x, y, Phi) follow the reference.
                         for i in 0..NX {
                             y[i] = match i {
                                 ix::X | ix::Y | ix::PHI => x[i],
-                                _ => x[i] + (y[i] - x[i]) * LYAP_D0 / d.max(1e-300),
+                                _ => x[i] + (y[i] - x[i]) * d0 / d.max(1e-300),
                             };
                         }
                     }

@@ -150,7 +150,12 @@ fn data_range(p: &Panel) -> ((f64, f64), (f64, f64)) {
         (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
     }
     let pad = |a: f64, b: f64| {
-        let s = (b - a).abs().max(1e-12 * a.abs().max(1.0));
+        // A (nearly) constant series gets +-10 % of its value, not a microscopic range.
+        if (b - a).abs() <= 1e-6 * a.abs().max(b.abs()) {
+            let m = 0.1 * a.abs().max(1e-12);
+            return (a - m, b + m);
+        }
+        let s = b - a;
         (a - 0.04 * s, b + 0.04 * s)
     };
     let xr = p.xrange.unwrap_or_else(|| pad(x0, x1));
