@@ -3,6 +3,8 @@
 use num_dual::Dual64;
 use std::hint::black_box;
 use std::time::Instant;
+use OrigamiRobot::fmi2::types::*;
+use OrigamiRobot::fmi2::*;
 use OrigamiRobot::integrate::{dopri5, Tolerances};
 use OrigamiRobot::model::{idx, DriveMode, Inputs, Lagrange8, Robot, RobotParams, NX};
 
@@ -79,6 +81,8 @@ fn main() {
     evals += st.evaluations;
     let t_run = t0.elapsed().as_secs_f64();
 
+    let t_fmi = fmi_per_call();
+
     println!(
         "model derivatives (f64):              {:8.1} ns/call   (1.0x)",
         t_f * 1e9
@@ -94,10 +98,66 @@ fn main() {
         t_kkt / t_f
     );
     println!(
+        "fmi2SetContinuousStates + fmi2GetDerivatives (C ABI, in process): {:8.1} ns ({:.2}x)",
+        t_fmi * 1e9,
+        t_fmi / t_f
+    );
+    println!(
         "1 s simulated with soil forcing (DOPRI5, rtol 1e-8): {:.1} ms, {} steps, {} evaluations ({:.0} ns/evaluation)",
         t_run * 1e3,
         st.accepted,
         evals,
         t_run / evals as f64 * 1e9
     );
+}
+
+/// One SetContinuousStates + GetDerivatives pair through the exported C functions, with a
+/// state that changes at every call (so the FMU's cache cannot answer).
+fn fmi_per_call() -> f64 {
+    let functions = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let name = std::ffi::CString::new("bench").unwrap();
+    let guid = std::ffi::CString::new(OrigamiRobot::GUID).unwrap();
+    unsafe {
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            fmi2ModelExchange,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &functions,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
+        let mut info = std::mem::zeroed::<fmi2EventInfo>();
+        assert_eq!(fmi2NewDiscreteStates(c, &mut info), fmi2Status::fmi2OK);
+        assert_eq!(fmi2EnterContinuousTimeMode(c), fmi2Status::fmi2OK);
+        let mut x = [0.0; NX];
+        assert_eq!(
+            fmi2GetContinuousStates(c, x.as_mut_ptr(), NX),
+            fmi2Status::fmi2OK
+        );
+        let mut dx = [0.0; NX];
+        let mut k = 0u64;
+        let t = time(1_000_000, || {
+            k += 1;
+            x[idx::V] = 2.0 + 1e-9 * (k % 1000) as f64;
+            fmi2SetContinuousStates(c, x.as_ptr(), NX);
+            black_box(fmi2GetDerivatives(c, dx.as_mut_ptr(), NX));
+        });
+        fmi2Terminate(c);
+        fmi2FreeInstance(c);
+        t
+    }
 }
