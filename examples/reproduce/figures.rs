@@ -929,33 +929,6 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
         .map(|s| s.1)
         .collect();
     let (half_regime, half_n) = classify(&half, None);
-    let f = sc.forcing;
-    let svg = svg::render(
-        &format!(
-            "Fig. {}: F_A with delta2 = {} N, F_B with delta2 = {} N, T = 288 K",
-            &name[3..],
-            f.delta2_a,
-            f.delta2_b
-        ),
-        &[radii, phase, path, manifold],
-        2,
-        580.0,
-        400.0,
-    );
-    let mut out = ctx.save(name, &svg)?;
-    let _ = writeln!(
-        out,
-        "last 20 Poincare samples: {} ({tail_n} distinct); transient ends at {transient_end:.2} s \
-         (last sample off the final cycle); |R_A - R_B| < 5 mm from {sync_t:.2} s; max |R_A - R_B| \
-         over the last 5 s {max_diff_end:.5} m; lambda over 0-10 s {l_first:.2} 1/s, over the last \
-         10 s {l_last:.2} 1/s; whole run {:.2} 1/s; final heading {:.1} deg{}; sampled every \
-         2 pi/200 s over the last 10 s: {} ({half_n} distinct points)",
-        tail_regime.label(),
-        r.lyapunov.unwrap_or(f64::NAN),
-        heading_change(&r),
-        failed_note(&r),
-        half_regime.label()
-    );
     // Realisations: 120 s runs from slightly different starts and at a tenfold tighter
     // tolerance; the transient length is a random variable of the fractal basin boundary.
     let mut reals = vec![];
@@ -986,17 +959,60 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
             .collect();
         hs.into_iter().map(|h| h.join().expect("thread")).collect()
     });
-    let _ = writeln!(out, "realisations ({} s each):", reals[0].stop_time);
-    for (l, r) in labels.iter().zip(rr) {
+    let mut real_text = format!("realisations ({} s each):\n", reals[0].stop_time);
+    let mut real_panel = Panel::new(
+        "(e) |R_A - R_B| of six realisations (every 0.5 s)",
+        "t [s]",
+        "|R_A - R_B| [m]",
+    );
+    let real_colors = [BLACK, BLUE, GREEN, ORANGE, PURPLE, RED];
+    for (k, (l, r)) in labels.iter().zip(rr).enumerate() {
         let r = r?;
         let (g, n, te) = transient(&r);
+        real_panel = real_panel.with(
+            Series::line(
+                &format!("{l}: {}", g.label()),
+                real_colors[k],
+                times(&r),
+                col(&r, |w| (w.x[ix::R_A] - w.x[ix::R_B]).abs()),
+            )
+            .width(0.8),
+        );
         let _ = writeln!(
-            out,
+            real_text,
             "  {l}: final {} ({n} distinct of the last 20 samples), transient ends at {te:.2} s{}",
             g.label(),
             failed_note(&r)
         );
     }
+    let f = sc.forcing;
+    let svg = svg::render(
+        &format!(
+            "Fig. {}: F_A with delta2 = {} N, F_B with delta2 = {} N, T = 288 K",
+            &name[3..],
+            f.delta2_a,
+            f.delta2_b
+        ),
+        &[radii, phase, path, manifold, real_panel],
+        2,
+        580.0,
+        400.0,
+    );
+    let mut out = ctx.save(name, &svg)?;
+    let _ = writeln!(
+        out,
+        "last 20 Poincare samples: {} ({tail_n} distinct); transient ends at {transient_end:.2} s \
+         (last sample off the final cycle); |R_A - R_B| < 5 mm from {sync_t:.2} s; max |R_A - R_B| \
+         over the last 5 s {max_diff_end:.5} m; lambda over 0-10 s {l_first:.2} 1/s, over the last \
+         10 s {l_last:.2} 1/s; whole run {:.2} 1/s; final heading {:.1} deg{}; sampled every \
+         2 pi/200 s over the last 10 s: {} ({half_n} distinct points)",
+        tail_regime.label(),
+        r.lyapunov.unwrap_or(f64::NAN),
+        heading_change(&r),
+        failed_note(&r),
+        half_regime.label()
+    );
+    out.push_str(&real_text);
     Ok(out)
 }
 
