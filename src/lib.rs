@@ -5,6 +5,7 @@ pub mod fmi2;
 pub mod integrate;
 pub mod model;
 pub mod packaging;
+pub mod scenario_file;
 pub mod variables;
 
 pub use fmi2::GUID;

@@ -1,4 +1,4 @@
-//! Experiment files of the reproduction: the TOML subset of `scenarios/fig11.toml` (comments,
+//! Experiment files of the reproduction: the TOML subset of `OrigamiRobot::scenario_file` (comments,
 //! `[section]` headers, `key = value` with a number, a "string" or a one-line array of
 //! numbers), extended with the sections the experiments of Sec. 5 need.
 //!
@@ -24,8 +24,8 @@
 //!   `asymmetry` [m] (added to R_A's start value: a real robot is never exactly symmetric,
 //!   and the symmetric motion can be unstable to antisymmetric perturbations), `lyapunov_d0`
 //!   [m] (separation of the two trajectories of the Lyapunov estimate, default 1e-7).
-use std::collections::BTreeMap;
 use std::path::Path;
+use OrigamiRobot::scenario_file::{self, Value};
 
 /// Where the soil force acts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,56 +103,6 @@ pub struct Scenario {
     pub lyapunov_d0: f64,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-enum Value {
-    Number(f64),
-    Text(String),
-    Array(Vec<f64>),
-}
-
-fn number(s: &str, line: usize) -> Result<f64, String> {
-    let s = s.trim().replace('_', "");
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(format!("line {line}: {s:?} is not a finite number")),
-    }
-}
-
-fn value(s: &str, line: usize) -> Result<Value, String> {
-    let s = s.trim();
-    if let Some(body) = s.strip_prefix('"') {
-        let text = body
-            .strip_suffix('"')
-            .ok_or_else(|| format!("line {line}: unterminated string"))?;
-        return Ok(Value::Text(text.to_string()));
-    }
-    if let Some(body) = s.strip_prefix('[') {
-        let body = body
-            .strip_suffix(']')
-            .ok_or_else(|| format!("line {line}: an array must close on its line"))?;
-        let items = body
-            .split(',')
-            .map(str::trim)
-            .filter(|t| !t.is_empty())
-            .map(|t| number(t, line))
-            .collect::<Result<Vec<_>, _>>()?;
-        return Ok(Value::Array(items));
-    }
-    number(s, line).map(Value::Number)
-}
-
-fn strip_comment(line: &str) -> &str {
-    let mut in_string = false;
-    for (i, c) in line.char_indices() {
-        match c {
-            '"' => in_string = !in_string,
-            '#' if !in_string => return &line[..i],
-            _ => {}
-        }
-    }
-    line
-}
-
 impl Scenario {
     pub fn load(path: &Path) -> Result<Scenario, String> {
         let text = std::fs::read_to_string(path)
@@ -161,32 +111,10 @@ impl Scenario {
     }
 
     pub fn parse(text: &str) -> Result<Scenario, String> {
-        let mut entries: Vec<(String, String, Value, usize)> = Vec::new();
-        let mut seen = BTreeMap::new();
-        let mut section = String::new();
-        for (i, raw) in text.lines().enumerate() {
-            let n = i + 1;
-            let line = strip_comment(raw).trim();
-            if line.is_empty() {
-                continue;
-            }
-            if let Some(h) = line.strip_prefix('[') {
-                section = h
-                    .strip_suffix(']')
-                    .ok_or_else(|| format!("line {n}: bad section header"))?
-                    .trim()
-                    .to_string();
-                continue;
-            }
-            let (k, v) = line
-                .split_once('=')
-                .ok_or_else(|| format!("line {n}: expected key = value"))?;
-            let k = k.trim().to_string();
-            if seen.insert((section.clone(), k.clone()), n).is_some() {
-                return Err(format!("line {n}: {k} given twice in [{section}]"));
-            }
-            entries.push((section.clone(), k, value(v, n)?, n));
-        }
+        let entries: Vec<(String, String, Value, usize)> = scenario_file::entries(text)?
+            .into_iter()
+            .map(|e| (e.section, e.key, e.value, e.line))
+            .collect();
 
         let mut sc = Scenario {
             name: "scenario".into(),

@@ -1,7 +1,4 @@
-//! Scenario files: a small subset of TOML, parsed here without a dependency.
-//!
-//! Accepted: `# comments`, `[section]` headers, and `key = value` lines where value is a number,
-//! a "string", or a one-line array of numbers `[1, 2.5, 3e2]`. Sections:
+//! Scenario files (the TOML subset of `OrigamiRobot::scenario_file`). Sections:
 //! * top level: `name` (string), `stop_time`, `output_interval` [s], `rtol`, `atol`;
 //! * `[parameters]`: parameters set before initialization, Integer/Enumeration (e.g.
 //!   `drive_mode = 2`) or Real (e.g. `xi = 1.0`), as the model description declares them;
@@ -9,8 +6,8 @@
 //! * `[inputs]`: constant Real inputs (e.g. `v_ref = 2.0`);
 //! * `[profile]`: `time = [...]` and, for any Real input, an array of the same length: the
 //!   input follows the piecewise-linear curve through those points (held constant outside).
-use std::collections::BTreeMap;
 use std::path::Path;
+use OrigamiRobot::scenario_file::{entries, Entry, Value};
 
 #[derive(Debug, Clone)]
 pub struct Scenario {
@@ -28,61 +25,6 @@ pub struct Scenario {
     pub profile: Vec<(String, Vec<f64>)>,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-enum Value {
-    Number(f64),
-    Text(String),
-    Array(Vec<f64>),
-}
-
-fn parse_number(s: &str, line: usize) -> Result<f64, String> {
-    let s = s.trim().replace('_', "");
-    let v: f64 = s
-        .parse()
-        .map_err(|_| format!("line {line}: {s:?} is not a number"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("line {line}: {s:?} is not finite"))
-    }
-}
-
-fn parse_value(s: &str, line: usize) -> Result<Value, String> {
-    let s = s.trim();
-    if let Some(body) = s.strip_prefix('"') {
-        let text = body
-            .strip_suffix('"')
-            .ok_or_else(|| format!("line {line}: unterminated string"))?;
-        return Ok(Value::Text(text.to_string()));
-    }
-    if let Some(body) = s.strip_prefix('[') {
-        let body = body
-            .strip_suffix(']')
-            .ok_or_else(|| format!("line {line}: arrays must open and close on one line"))?;
-        let items = body
-            .split(',')
-            .map(str::trim)
-            .filter(|t| !t.is_empty())
-            .map(|t| parse_number(t, line))
-            .collect::<Result<Vec<_>, _>>()?;
-        return Ok(Value::Array(items));
-    }
-    parse_number(s, line).map(Value::Number)
-}
-
-/// Strip a `#` comment that is not inside a string.
-fn strip_comment(line: &str) -> &str {
-    let mut in_string = false;
-    for (i, c) in line.char_indices() {
-        match c {
-            '"' => in_string = !in_string,
-            '#' if !in_string => return &line[..i],
-            _ => {}
-        }
-    }
-    line
-}
-
 impl Scenario {
     pub fn load(path: &Path) -> Result<Scenario, String> {
         let text = std::fs::read_to_string(path)
@@ -91,32 +33,6 @@ impl Scenario {
     }
 
     pub fn parse(text: &str) -> Result<Scenario, String> {
-        let mut tables: BTreeMap<String, Vec<(String, Value, usize)>> = BTreeMap::new();
-        let mut section = String::new();
-        for (i, raw) in text.lines().enumerate() {
-            let line_no = i + 1;
-            let line = strip_comment(raw).trim();
-            if line.is_empty() {
-                continue;
-            }
-            if let Some(name) = line.strip_prefix('[') {
-                let name = name
-                    .strip_suffix(']')
-                    .ok_or_else(|| format!("line {line_no}: bad section header"))?;
-                section = name.trim().to_string();
-                continue;
-            }
-            let (key, value) = line
-                .split_once('=')
-                .ok_or_else(|| format!("line {line_no}: expected key = value"))?;
-            let entries = tables.entry(section.clone()).or_default();
-            let key = key.trim().to_string();
-            if entries.iter().any(|(k, _, _)| *k == key) {
-                return Err(format!("line {line_no}: {key} given twice"));
-            }
-            entries.push((key, parse_value(value, line_no)?, line_no));
-        }
-
         let mut sc = Scenario {
             name: "scenario".into(),
             stop_time: 0.0,
@@ -133,8 +49,14 @@ impl Scenario {
             Value::Number(x) => Ok(*x),
             _ => Err(format!("line {line}: {key} must be a number")),
         };
-        for (section, entries) in tables {
-            for (key, value, line) in entries {
+        for Entry {
+            section,
+            key,
+            value,
+            line,
+        } in entries(text)?
+        {
+            {
                 match (section.as_str(), key.as_str()) {
                     ("", "name") => match value {
                         Value::Text(t) => sc.name = t,
