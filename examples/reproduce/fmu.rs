@@ -18,22 +18,10 @@ use fmi::fmi2::Fmi2Error;
 use fmi::traits::FmiImport;
 use fmi::EventFlags;
 
-/// Number of continuous states the runner expects (x, y, Phi, R_A, R_B, v, Phi_dot, R_A_dot,
-/// R_B_dot); checked against the model description.
-pub const NX: usize = 9;
-
-/// Index of each state in the continuous-state vector (the order of `<Derivatives>`).
-pub mod ix {
-    pub const X: usize = 0;
-    pub const Y: usize = 1;
-    pub const PHI: usize = 2;
-    pub const R_A: usize = 3;
-    pub const R_B: usize = 4;
-    pub const V: usize = 5;
-    pub const PHI_DOT: usize = 6;
-    pub const R_A_DOT: usize = 7;
-    pub const R_B_DOT: usize = 8;
-}
+/// The state vector's length and the index of each state (x, y, Phi, R_A, R_B, v, Phi_dot,
+/// R_A_dot, R_B_dot): the model's own, checked against the order of `<Derivatives>` in the
+/// model description when the FMU is loaded.
+pub use OrigamiRobot::model::{idx as ix, NX};
 
 /// Why an evaluation failed.
 #[derive(Debug, Clone, PartialEq)]
