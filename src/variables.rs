@@ -279,6 +279,8 @@ const fn der(
 }
 
 macro_rules! output {
+    // The same expression reads the field on f64 (GetReal) and on dual numbers (exact
+    // directional derivatives and dependencies): one formula, in `Robot::outputs_with`.
     ($name:literal, $unit:literal, $desc:literal, |$o:ident| $get:expr) => {
         Variable {
             name: $name,
@@ -286,19 +288,10 @@ macro_rules! output {
             description: $desc,
             access: Access::Output {
                 get: |$o: &Outputs| $get,
-                exact: None,
-            },
-            nominal: None,
-        }
-    };
-    ($name:literal, $unit:literal, $desc:literal, |$o:ident| $get:expr, $exact:path) => {
-        Variable {
-            name: $name,
-            unit: $unit,
-            description: $desc,
-            access: Access::Output {
-                get: |$o: &Outputs| $get,
-                exact: Some($exact),
+                exact: Some(|_: &Robot, p: &DualPoint| {
+                    let $o = &p.outputs;
+                    $get
+                }),
             },
             nominal: None,
         }
@@ -437,196 +430,139 @@ pub static VARIABLES: &[Variable] = &[
         "m/s2",
         "Radial acceleration of wheel B",
     ),
-    // Outputs (values from Robot::outputs; exact:: the same on dual numbers).
+    // Outputs (Robot::outputs_with, on f64 for GetReal and on dual numbers for derivatives).
     output!(
         "theta",
         "rad",
         "Roll angle of the robot (positive when R_A < R_B)",
-        |o| o.theta,
-        exact::theta
+        |o| o.theta
     ),
     output!(
         "omega_A",
         "rad/s",
         "Spin rate of wheel A relative to the chassis",
-        |o| o.omega_a,
-        exact::omega_a
+        |o| o.omega_a
     ),
     output!(
         "omega_B",
         "rad/s",
         "Spin rate of wheel B relative to the chassis",
-        |o| o.omega_b,
-        exact::omega_b
+        |o| o.omega_b
     ),
-    output!("E_kin", "J", "Kinetic energy", |o| o.e_kin, exact::e_kin),
+    output!("E_kin", "J", "Kinetic energy", |o| o.e_kin),
     output!(
         "E_pot",
         "J",
         "Potential energy (SMA + bias springs + gravity)",
-        |o| o.e_pot,
-        exact::e_pot
+        |o| o.e_pot
     ),
     output!(
         "E_total",
         "J",
         "Total mechanical energy E_kin + E_pot",
-        |o| o.e_kin + o.e_pot,
-        exact::e_total
+        |o| o.e_kin + o.e_pot
     ),
     output!(
         "E_SMA_A",
         "J",
         "Energy of the SMA springs of wheel A",
-        |o| o.potential.sma_a,
-        exact::e_sma_a
+        |o| o.potential.sma_a
     ),
     output!(
         "E_SMA_B",
         "J",
         "Energy of the SMA springs of wheel B",
-        |o| o.potential.sma_b,
-        exact::e_sma_b
+        |o| o.potential.sma_b
     ),
     output!(
         "E_bias_A",
         "J",
         "Energy of the bias spring of wheel A",
-        |o| o.potential.bias_a,
-        exact::e_bias_a
+        |o| o.potential.bias_a
     ),
     output!(
         "E_bias_B",
         "J",
         "Energy of the bias spring of wheel B",
-        |o| o.potential.bias_b,
-        exact::e_bias_b
+        |o| o.potential.bias_b
     ),
-    output!(
-        "E_grav",
-        "J",
-        "Gravitational potential energy",
-        |o| o.potential.gravity,
-        exact::e_grav
-    ),
+    output!("E_grav", "J", "Gravitational potential energy", |o| o
+        .potential
+        .gravity),
     output!(
         "tau_A_applied",
         "N.m",
         "Torque actually applied to wheel A (input or speed servo)",
-        |o| o.tau_a,
-        exact::tau_a
+        |o| o.tau_a
     ),
     output!(
         "tau_B_applied",
         "N.m",
         "Torque actually applied to wheel B (input or speed servo)",
-        |o| o.tau_b,
-        exact::tau_b
+        |o| o.tau_b
     ),
     output!(
         "x_contact_A",
         "m",
         "x position of the floor contact of wheel A",
-        |o| o.contact_a[0],
-        exact::x_contact_a
+        |o| o.contact_a[0]
     ),
     output!(
         "y_contact_A",
         "m",
         "y position of the floor contact of wheel A",
-        |o| o.contact_a[1],
-        exact::y_contact_a
+        |o| o.contact_a[1]
     ),
     output!(
         "x_contact_B",
         "m",
         "x position of the floor contact of wheel B",
-        |o| o.contact_b[0],
-        exact::x_contact_b
+        |o| o.contact_b[0]
     ),
     output!(
         "y_contact_B",
         "m",
         "y position of the floor contact of wheel B",
-        |o| o.contact_b[1],
-        exact::y_contact_b
+        |o| o.contact_b[1]
     ),
-    output!(
-        "x_G",
-        "m",
-        "x position of the axle midpoint G",
-        |o| o.g[0],
-        exact::x_g
-    ),
-    output!(
-        "y_G",
-        "m",
-        "y position of the axle midpoint G",
-        |o| o.g[1],
-        exact::y_g
-    ),
+    output!("x_G", "m", "x position of the axle midpoint G", |o| o.g[0]),
+    output!("y_G", "m", "y position of the axle midpoint G", |o| o.g[1]),
     output!(
         "z_G",
         "m",
         "Height of the axle midpoint G above the floor",
-        |o| o.g[2],
-        exact::z_g
+        |o| o.g[2]
     ),
     output!(
         "half_track",
         "m",
         "Half-track w: lateral distance from H to each wheel contact",
-        |o| o.half_track,
-        exact::half_track
+        |o| o.half_track
     ),
-    output!(
-        "L1_A",
-        "m",
-        "Length of the SMA springs of wheel A",
-        |o| o.l1_a,
-        exact::l1_a
-    ),
-    output!(
-        "L1_B",
-        "m",
-        "Length of the SMA springs of wheel B",
-        |o| o.l1_b,
-        exact::l1_b
-    ),
+    output!("L1_A", "m", "Length of the SMA springs of wheel A", |o| o
+        .l1_a),
+    output!("L1_B", "m", "Length of the SMA springs of wheel B", |o| o
+        .l1_b),
     output!(
         "L2_A",
         "m",
         "Half-length of the bias spring of wheel A",
-        |o| o.l2_a,
-        exact::l2_a
+        |o| o.l2_a
     ),
     output!(
         "L2_B",
         "m",
         "Half-length of the bias spring of wheel B",
-        |o| o.l2_b,
-        exact::l2_b
+        |o| o.l2_b
     ),
-    output!(
-        "P_motor",
-        "W",
-        "Power input of the motors",
-        |o| o.p_motor,
-        exact::p_motor
-    ),
-    output!(
-        "P_soil",
-        "W",
-        "Power input of the soil forces",
-        |o| o.p_soil,
-        exact::p_soil
-    ),
+    output!("P_motor", "W", "Power input of the motors", |o| o.p_motor),
+    output!("P_soil", "W", "Power input of the soil forces", |o| o
+        .p_soil),
     output!(
         "P_diss",
         "W",
         "Dissipated power (rolling resistance and origami damping)",
-        |o| o.p_diss,
-        exact::p_diss
+        |o| o.p_diss
     ),
     // Parameters (defaults from RobotParams::default()).
     Variable {
@@ -834,118 +770,7 @@ pub struct DualPoint {
     pub u: Inputs<Dual64>,
     pub dx: StateVec<Dual64>,
     pub derived: Derived<Dual64>,
-}
-
-/// Outputs on dual numbers. Each function is the formula of the matching field of
-/// [`Robot::outputs`] written on the model's generic building blocks (`Derived`,
-/// `Wheel::shape`); `tests/model_description.rs` checks that the values agree.
-pub mod exact {
-    use super::DualPoint;
-    use crate::model::{idx, Robot, WheelShape};
-    use num_dual::{Dual64, DualNum};
-
-    pub fn theta(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.roll.theta
-    }
-    pub fn omega_a(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.omega_a
-    }
-    pub fn omega_b(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.omega_b
-    }
-    pub fn tau_a(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.tau_a
-    }
-    pub fn tau_b(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.tau_b
-    }
-    pub fn half_track(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.roll.w
-    }
-    fn heading(p: &DualPoint) -> (Dual64, Dual64) {
-        p.x[idx::PHI].sin_cos()
-    }
-    pub fn x_contact_a(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.x[idx::X] - p.derived.roll.w * heading(p).0
-    }
-    pub fn y_contact_a(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.x[idx::Y] + p.derived.roll.w * heading(p).1
-    }
-    pub fn x_contact_b(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.x[idx::X] + p.derived.roll.w * heading(p).0
-    }
-    pub fn y_contact_b(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.x[idx::Y] - p.derived.roll.w * heading(p).1
-    }
-    pub fn x_g(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.x[idx::X] - p.derived.roll.sigma * heading(p).0
-    }
-    pub fn y_g(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.x[idx::Y] + p.derived.roll.sigma * heading(p).1
-    }
-    pub fn z_g(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.roll.h
-    }
-    fn wheel_a(r: &Robot, p: &DualPoint) -> WheelShape<Dual64> {
-        r.wheel().shape(p.x[idx::R_A], p.u.t_a)
-    }
-    fn wheel_b(r: &Robot, p: &DualPoint) -> WheelShape<Dual64> {
-        r.wheel().shape(p.x[idx::R_B], p.u.t_b)
-    }
-    pub fn l1_a(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_a(r, p).l1
-    }
-    pub fn l1_b(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_b(r, p).l1
-    }
-    pub fn l2_a(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_a(r, p).l2
-    }
-    pub fn l2_b(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_b(r, p).l2
-    }
-    pub fn e_sma_a(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_a(r, p).e_sma
-    }
-    pub fn e_sma_b(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_b(r, p).e_sma
-    }
-    pub fn e_bias_a(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_a(r, p).e_bias
-    }
-    pub fn e_bias_b(r: &Robot, p: &DualPoint) -> Dual64 {
-        wheel_b(r, p).e_bias
-    }
-    pub fn e_kin(r: &Robot, p: &DualPoint) -> Dual64 {
-        r.kinetic_energy_of(&p.x)
-    }
-    pub fn e_total(r: &Robot, p: &DualPoint) -> Dual64 {
-        e_kin(r, p) + e_pot(r, p)
-    }
-    pub fn e_grav(r: &Robot, p: &DualPoint) -> Dual64 {
-        p.derived.roll.h * (r.m_t() * r.params().g)
-    }
-    pub fn e_pot(r: &Robot, p: &DualPoint) -> Dual64 {
-        let (a, b) = (wheel_a(r, p), wheel_b(r, p));
-        a.e_sma + b.e_sma + a.e_bias + b.e_bias + e_grav(r, p)
-    }
-    /// Spin rates as in the power balance: (v -+ w Phi_dot) / R.
-    fn spins(p: &DualPoint) -> (Dual64, Dual64) {
-        let (v, om, w) = (p.x[idx::V], p.x[idx::PHI_DOT], p.derived.roll.w);
-        ((v - w * om) / p.x[idx::R_A], (v + w * om) / p.x[idx::R_B])
-    }
-    pub fn p_motor(_: &Robot, p: &DualPoint) -> Dual64 {
-        let (oa, ob) = spins(p);
-        p.derived.tau_a * oa + p.derived.tau_b * ob
-    }
-    pub fn p_soil(_: &Robot, p: &DualPoint) -> Dual64 {
-        p.u.f_a * p.x[idx::R_A_DOT] + p.u.f_b * p.x[idx::R_B_DOT]
-    }
-    pub fn p_diss(r: &Robot, p: &DualPoint) -> Dual64 {
-        let (oa, ob) = spins(p);
-        let (ra, rb) = (p.x[idx::R_A_DOT], p.x[idx::R_B_DOT]);
-        (oa * oa + ob * ob) * r.params().xi_w + (ra * ra + rb * rb) * r.params().xi
-    }
+    pub outputs: Outputs<Dual64>,
 }
 
 /// Evaluate the model on dual numbers with seeds on states and inputs.
@@ -971,11 +796,13 @@ pub fn eval_dual(
     }
     let mut dx = [Dual64::from(0.0); NX];
     let derived = robot.derivatives_unchecked(&xd, &ud, &mut dx);
+    let outputs = robot.outputs_with(&xd, &ud, &derived);
     DualPoint {
         x: xd,
         u: ud,
         dx,
         derived,
+        outputs,
     }
 }
 

@@ -7,16 +7,16 @@ use super::state::{idx, Inputs, StateVec, NX};
 
 /// Potential energy split by part [J].
 #[derive(Debug, Clone, Copy, Default)]
-pub struct PotentialParts {
-    pub sma_a: Real,
-    pub sma_b: Real,
-    pub bias_a: Real,
-    pub bias_b: Real,
-    pub gravity: Real,
+pub struct PotentialParts<S = Real> {
+    pub sma_a: S,
+    pub sma_b: S,
+    pub bias_a: S,
+    pub bias_b: S,
+    pub gravity: S,
 }
 
-impl PotentialParts {
-    pub fn total(&self) -> Real {
+impl<S: Scalar> PotentialParts<S> {
+    pub fn total(&self) -> S {
         self.sma_a + self.sma_b + self.bias_a + self.bias_b + self.gravity
     }
 }
@@ -34,33 +34,33 @@ pub struct PowerBalance {
     pub thermal: Real,
 }
 
-/// Outputs a user plots.
+/// Outputs a user plots (on any scalar type: dual numbers give their exact derivatives).
 #[derive(Debug, Clone, Copy, Default)]
-pub struct Outputs {
-    pub theta: Real,
-    pub omega_a: Real,
-    pub omega_b: Real,
-    pub tau_a: Real,
-    pub tau_b: Real,
-    pub e_kin: Real,
-    pub e_pot: Real,
-    pub potential: PotentialParts,
+pub struct Outputs<S = Real> {
+    pub theta: S,
+    pub omega_a: S,
+    pub omega_b: S,
+    pub tau_a: S,
+    pub tau_b: S,
+    pub e_kin: S,
+    pub e_pot: S,
+    pub potential: PotentialParts<S>,
     /// World positions of the wheel contacts on the floor [m].
-    pub contact_a: [Real; 2],
-    pub contact_b: [Real; 2],
+    pub contact_a: [S; 2],
+    pub contact_b: [S; 2],
     /// World position of the axle midpoint G [m].
-    pub g: [Real; 3],
+    pub g: [S; 3],
     /// Half-track w [m].
-    pub half_track: Real,
+    pub half_track: S,
     /// SMA lengths L1 and bias-spring half-lengths L2 [m].
-    pub l1_a: Real,
-    pub l1_b: Real,
-    pub l2_a: Real,
-    pub l2_b: Real,
+    pub l1_a: S,
+    pub l1_b: S,
+    pub l2_a: S,
+    pub l2_b: S,
     /// Input power of the motors and the soil, dissipated power [W].
-    pub p_motor: Real,
-    pub p_soil: Real,
-    pub p_diss: Real,
+    pub p_motor: S,
+    pub p_soil: S,
+    pub p_diss: S,
 }
 
 impl Robot {
@@ -84,16 +84,26 @@ impl Robot {
 
     /// Potential energy by part (Eq. 26) at temperatures T_A, T_B [J].
     pub fn potential_parts(&self, x: &StateVec<Real>, t_a: Real, t_b: Real) -> PotentialParts {
-        let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
-        let wa = self.wheel.shape(r_a, t_a);
-        let wb = self.wheel.shape(r_b, t_b);
-        let rg = roll_geometry(r_a, r_b, self.p.chassis.d);
+        let rg = roll_geometry(x[idx::R_A], x[idx::R_B], self.p.chassis.d);
+        self.potential_parts_of(x, t_a, t_b, rg.h)
+    }
+
+    /// Potential energy by part for any scalar type, with G's height h = R cos(theta).
+    fn potential_parts_of<S: Scalar>(
+        &self,
+        x: &StateVec<S>,
+        t_a: S,
+        t_b: S,
+        h: S,
+    ) -> PotentialParts<S> {
+        let wa = self.wheel.shape(x[idx::R_A], t_a);
+        let wb = self.wheel.shape(x[idx::R_B], t_b);
         PotentialParts {
             sma_a: wa.e_sma,
             sma_b: wb.e_sma,
             bias_a: wa.e_bias,
             bias_b: wb.e_bias,
-            gravity: self.m_t * self.p.g * rg.h,
+            gravity: h * (self.m_t * self.p.g),
         }
     }
 
@@ -132,23 +142,33 @@ impl Robot {
         Ok(self.outputs_with(x, u, &d))
     }
 
-    /// The outputs from what [`Robot::derivatives`] returned at the same state and inputs (no
-    /// second evaluation of the equations of motion).
-    pub fn outputs_with(&self, x: &StateVec<Real>, u: &Inputs<Real>, d: &Derived<Real>) -> Outputs {
-        let pot = self.potential_parts(x, u.t_a, u.t_b);
-        let pb = self.power_balance(x, u, [d.tau_a, d.tau_b], [0.0, 0.0]);
-        let (sphi, cphi) = x[idx::PHI].sin_cos();
-        let (px, py) = (x[idx::X], x[idx::Y]);
-        let w = d.roll.w;
+    /// The outputs from what [`Robot::derivatives`] (or `derivatives_unchecked` on dual
+    /// numbers) returned at the same state and inputs: no second evaluation of the equations
+    /// of motion.
+    pub fn outputs_with<S: Scalar>(
+        &self,
+        x: &StateVec<S>,
+        u: &Inputs<S>,
+        d: &Derived<S>,
+    ) -> Outputs<S> {
+        let pot = self.potential_parts_of(x, u.t_a, u.t_b, d.roll.h);
         let wa = self.wheel.shape(x[idx::R_A], u.t_a);
         let wb = self.wheel.shape(x[idx::R_B], u.t_b);
+        let (sphi, cphi) = x[idx::PHI].sin_cos();
+        let (px, py) = (x[idx::X], x[idx::Y]);
+        let (v, om) = (x[idx::V], x[idx::PHI_DOT]);
+        let (ra, rb) = (x[idx::R_A_DOT], x[idx::R_B_DOT]);
+        let w = d.roll.w;
+        // Spin rates as in `power_balance` (Eqs. 15-16).
+        let oa = (v - w * om) / x[idx::R_A];
+        let ob = (v + w * om) / x[idx::R_B];
         Outputs {
             theta: d.roll.theta,
             omega_a: d.omega_a,
             omega_b: d.omega_b,
             tau_a: d.tau_a,
             tau_b: d.tau_b,
-            e_kin: self.kinetic_energy(x),
+            e_kin: self.kinetic_energy_of(x),
             e_pot: pot.total(),
             potential: pot,
             contact_a: [px - w * sphi, py + w * cphi],
@@ -159,9 +179,9 @@ impl Robot {
             l1_b: wb.l1,
             l2_a: wa.l2,
             l2_b: wb.l2,
-            p_motor: pb.motor,
-            p_soil: pb.soil,
-            p_diss: pb.dissipated,
+            p_motor: d.tau_a * oa + d.tau_b * ob,
+            p_soil: u.f_a * ra + u.f_b * rb,
+            p_diss: (oa * oa + ob * ob) * self.p.xi_w + (ra * ra + rb * rb) * self.p.xi,
         }
     }
 }
