@@ -39,31 +39,9 @@ fn fatal(what: &str) -> impl Fn(Fmi2Error) -> EvalError + '_ {
     }
 }
 
-/// The inputs a master sets at every evaluation.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Inputs {
-    pub t_a: f64,
-    pub t_b: f64,
-    pub tau_a: f64,
-    pub tau_b: f64,
-    pub f_a: f64,
-    pub f_b: f64,
-    pub v_ref: f64,
-}
-
-impl Default for Inputs {
-    fn default() -> Self {
-        Inputs {
-            t_a: 288.0,
-            t_b: 288.0,
-            tau_a: 0.0,
-            tau_b: 0.0,
-            f_a: 0.0,
-            f_b: 0.0,
-            v_ref: 0.0,
-        }
-    }
-}
+/// The inputs a master sets at every evaluation: the model's own input record (every
+/// scenario sets v_ref explicitly).
+pub type Inputs = OrigamiRobot::model::Inputs<f64>;
 
 /// Outputs the runner records besides the states.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

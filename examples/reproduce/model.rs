@@ -56,18 +56,9 @@ impl Vf for ModelVf {
         ])
     }
     fn derivatives(&mut self, u: &Inputs, dx: &mut [f64; NX]) -> Result<(), EvalError> {
-        let mu = MInputs {
-            t_a: u.t_a,
-            t_b: u.t_b,
-            tau_a: u.tau_a,
-            tau_b: u.tau_b,
-            f_a: u.f_a,
-            f_b: u.f_b,
-            v_ref: u.v_ref,
-        };
         self.evaluations += 1;
         self.robot
-            .derivatives(&self.x, &mu, dx)
+            .derivatives(&self.x, u, dx)
             .map(|_| ())
             .map_err(|_| EvalError::Discard)
     }
