@@ -217,7 +217,8 @@ impl Robot {
         let (m_a, n_a, m_b, n_b) = (da3(&ba.m), da3(&ba.n), da3(&bb.m), da3(&bb.n));
         let (g_a, g_b) = (ba.g_a.re, ba.g_b.re);
         let (v, om, rad, rbd) = (nu[0], nu[1], nu[2], nu[3]);
-        let s = roll_geometry(r_a, r_b, p.chassis.d).sin_theta;
+        let roll = roll_geometry(r_a, r_b, p.chassis.d);
+        let s = roll.sin_theta;
 
         // Spin rates (Eqs. 15-16) and the momenta conjugate to the constrained directions.
         let inv_a = r_a.recip();
@@ -309,7 +310,7 @@ impl Robot {
             tau_b,
             omega_a,
             omega_b,
-            roll: roll_geometry(r_a, r_b, p.chassis.d),
+            roll,
         }
     }
 
