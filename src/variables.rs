@@ -74,10 +74,10 @@ pub enum Access {
     State(usize),
     /// Derivative of continuous state `i`.
     Derivative(usize),
-    /// An output from [`Robot::outputs`]; `exact` if it is also available on dual numbers.
+    /// An output of [`Robot::outputs_with`]: `get` on f64, `exact` on dual numbers (same formula).
     Output {
         get: fn(&Outputs) -> Real,
-        exact: Option<ExactOutput>,
+        exact: ExactOutput,
     },
     /// A real parameter, a field of [`RobotParams`].
     Param {
@@ -288,10 +288,10 @@ macro_rules! output {
             description: $desc,
             access: Access::Output {
                 get: |$o: &Outputs| $get,
-                exact: Some(|_: &Robot, p: &DualPoint| {
+                exact: |_: &Robot, p: &DualPoint| {
                     let $o = &p.outputs;
                     $get
-                }),
+                },
             },
             nominal: None,
         }
@@ -735,7 +735,7 @@ pub fn by_vr(vr: u32) -> Option<&'static Variable> {
 pub fn exact_output_names() -> Vec<&'static str> {
     VARIABLES
         .iter()
-        .filter(|v| matches!(v.access, Access::Output { exact: Some(_), .. }))
+        .filter(|v| matches!(v.access, Access::Output { .. }))
         .map(|v| v.name)
         .collect()
 }
@@ -928,12 +928,7 @@ pub fn dependencies() -> Result<DependencyTable, ModelError> {
     let unknowns: Vec<u32> = VARIABLES
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
-            matches!(
-                v.access,
-                Access::Derivative(_) | Access::Output { exact: Some(_), .. }
-            )
-        })
+        .filter(|(_, v)| matches!(v.access, Access::Derivative(_) | Access::Output { .. }))
         .map(|(i, _)| i as u32)
         .collect();
     // nonzero[u][k], unit[u][k]
@@ -958,7 +953,7 @@ pub fn dependencies() -> Result<DependencyTable, ModelError> {
                 for (j, &uvr) in unknowns.iter().enumerate() {
                     let e = match VARIABLES[uvr as usize].access {
                         Access::Derivative(i) => point.dx[i].eps,
-                        Access::Output { exact: Some(f), .. } => f(&robot, &point).eps,
+                        Access::Output { exact, .. } => exact(&robot, &point).eps,
                         _ => unreachable!("unknowns are derivatives and exact outputs"),
                     };
                     if e != 0.0 {
@@ -1145,8 +1140,7 @@ pub fn model_description_xml() -> Result<String, ModelError> {
         let vr = vr as u32;
         match v.access {
             Access::State(_) => unknown(&mut o, vr, Some(&[(vr, true)])),
-            Access::Output { exact: Some(_), .. } => unknown(&mut o, vr, deps_of(vr)),
-            Access::Output { exact: None, .. } => unknown(&mut o, vr, None),
+            Access::Output { .. } => unknown(&mut o, vr, deps_of(vr)),
             _ => {}
         }
     }

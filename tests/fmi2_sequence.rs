@@ -963,9 +963,7 @@ fn knowns_and_unknowns() -> (Vec<u32>, Vec<u32>) {
                 unknowns.push(vr as u32);
             }
             Access::Input(_) => knowns.push(vr as u32),
-            Access::Derivative(_) | Access::Output { exact: Some(_), .. } => {
-                unknowns.push(vr as u32)
-            }
+            Access::Derivative(_) | Access::Output { .. } => unknowns.push(vr as u32),
             _ => {}
         }
     }

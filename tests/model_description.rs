@@ -215,11 +215,7 @@ fn exact_outputs_equal_the_model_outputs() {
             let out = robot.outputs(&x, &u).unwrap();
             let point = eval_dual(&robot, &x, &u, &[0.0; NX], &[0.0; NU]);
             for v in VARIABLES {
-                if let Access::Output {
-                    get,
-                    exact: Some(f),
-                } = v.access
-                {
+                if let Access::Output { get, exact: f } = v.access {
                     let (a, b) = (get(&out), f(&robot, &point).re);
                     assert!(
                         (a - b).abs() <= 1e-13 * a.abs().max(b.abs()) + 1e-300,

@@ -307,7 +307,7 @@ impl Instance {
             let v = lookup(vr)?;
             match v.access {
                 Access::State(_) => {}
-                Access::Derivative(_) | Access::Output { exact: Some(_), .. } => needs_model = true,
+                Access::Derivative(_) | Access::Output { .. } => needs_model = true,
                 _ => {
                     return Err(Problem::error(format!(
                         "the directional derivative of {} (value reference {vr}) is not \
@@ -333,7 +333,7 @@ impl Instance {
             *out = match VARIABLES[vr as usize].access {
                 Access::State(i) => seed_x[i],
                 Access::Derivative(i) => point.dx[i].eps,
-                Access::Output { exact: Some(f), .. } => f(&self.robot, &point).eps,
+                Access::Output { exact, .. } => exact(&self.robot, &point).eps,
                 _ => unreachable!("checked above"),
             };
         }
