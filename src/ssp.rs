@@ -127,206 +127,42 @@ impl FmuInfo {
     }
 }
 
-/// A start or end tag of an XML document, with its attributes unescaped.
-struct Tag {
-    name: String,
-    attrs: Vec<(String, String)>,
-    end: bool,
-}
-
-impl Tag {
-    fn attr(&self, key: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| v.as_str())
-    }
-}
-
-fn unescape(s: &str) -> Result<String, String> {
-    let mut out = String::with_capacity(s.len());
-    let mut rest = s;
-    while let Some(i) = rest.find('&') {
-        out.push_str(&rest[..i]);
-        let tail = &rest[i + 1..];
-        let j = tail
-            .find(';')
-            .ok_or_else(|| format!("unterminated entity in {s:?}"))?;
-        let entity = &tail[..j];
-        let c = match entity {
-            "amp" => '&',
-            "lt" => '<',
-            "gt" => '>',
-            "quot" => '"',
-            "apos" => '\'',
-            _ => {
-                let code = if let Some(hex) = entity.strip_prefix("#x") {
-                    u32::from_str_radix(hex, 16).ok()
-                } else if let Some(dec) = entity.strip_prefix('#') {
-                    dec.parse().ok()
-                } else {
-                    None
-                };
-                code.and_then(char::from_u32)
-                    .ok_or_else(|| format!("unknown entity &{entity}; in {s:?}"))?
-            }
-        };
-        out.push(c);
-        rest = &tail[j + 1..];
-    }
-    out.push_str(rest);
-    Ok(out)
-}
-
-/// The tags of an XML document in order (comments, processing instructions and text skipped).
-/// Enough for the model descriptions this project generates and any well-formed FMI 2.0 XML
-/// without CDATA or DOCTYPE.
-fn xml_tags(xml: &str) -> Result<Vec<Tag>, String> {
-    let mut tags = Vec::new();
-    let mut rest = xml;
-    while let Some(i) = rest.find('<') {
-        rest = &rest[i..];
-        if let Some(after) = rest.strip_prefix("<!--") {
-            let j = after.find("-->").ok_or("unterminated comment")?;
-            rest = &after[j + 3..];
-            continue;
-        }
-        if let Some(after) = rest.strip_prefix("<?") {
-            let j = after
-                .find("?>")
-                .ok_or("unterminated processing instruction")?;
-            rest = &after[j + 2..];
-            continue;
-        }
-        if rest.starts_with("<!") {
-            return Err("CDATA and DOCTYPE are not supported".into());
-        }
-        // Find the closing '>' outside quotes.
-        let bytes = rest.as_bytes();
-        let mut quote = None;
-        let mut close = None;
-        for (k, &b) in bytes.iter().enumerate().skip(1) {
-            match quote {
-                Some(q) if b == q => quote = None,
-                Some(_) => {}
-                None if b == b'"' || b == b'\'' => quote = Some(b),
-                None if b == b'>' => {
-                    close = Some(k);
-                    break;
-                }
-                None => {}
-            }
-        }
-        let close = close.ok_or("unterminated tag")?;
-        let body = &rest[1..close];
-        rest = &rest[close + 1..];
-        let (end, body) = match body.strip_prefix('/') {
-            Some(b) => (true, b),
-            None => (false, body.strip_suffix('/').unwrap_or(body)),
-        };
-        let body = body.trim();
-        let name_end = body.find(|c: char| c.is_whitespace()).unwrap_or(body.len());
-        let name = body[..name_end].to_string();
-        let mut attrs = Vec::new();
-        let mut a = body[name_end..].trim_start();
-        while !a.is_empty() {
-            let eq = a
-                .find('=')
-                .ok_or_else(|| format!("attribute without value in <{name}>"))?;
-            let key = a[..eq].trim().to_string();
-            let v = a[eq + 1..].trim_start();
-            let q = v
-                .chars()
-                .next()
-                .filter(|c| *c == '"' || *c == '\'')
-                .ok_or_else(|| format!("unquoted attribute {key} in <{name}>"))?;
-            let vend = v[1..]
-                .find(q)
-                .ok_or_else(|| format!("unterminated attribute {key} in <{name}>"))?;
-            attrs.push((key, unescape(&v[1..1 + vend])?));
-            a = v[vend + 2..].trim_start();
-        }
-        tags.push(Tag { name, attrs, end });
-    }
-    Ok(tags)
-}
-
-/// Parse an FMI 2.0 `modelDescription.xml`.
+/// What the SSP writer needs from a model description (read by the master's reader).
 pub fn parse_model_description(xml: &str) -> Result<FmuInfo, String> {
-    let tags = xml_tags(xml)?;
-    let mut info = FmuInfo {
-        model_name: String::new(),
-        guid: String::new(),
-        cs_identifier: None,
-        variables: Vec::new(),
-        units: Vec::new(),
-    };
-    let mut in_units = false;
-    let mut current: Option<(String, String, String, Option<String>)> = None;
-    for tag in &tags {
-        match (tag.name.as_str(), tag.end) {
-            ("fmiModelDescription", false) => {
-                if tag.attr("fmiVersion") != Some("2.0") {
-                    return Err(format!(
-                        "not an FMI 2.0 model description (fmiVersion {:?})",
-                        tag.attr("fmiVersion")
-                    ));
-                }
-                info.model_name = tag.attr("modelName").unwrap_or_default().to_string();
-                info.guid = tag.attr("guid").unwrap_or_default().to_string();
-            }
-            ("CoSimulation", false) => {
-                info.cs_identifier = tag.attr("modelIdentifier").map(str::to_string);
-            }
-            ("UnitDefinitions", end) => in_units = !end,
-            ("Unit", false) if in_units => info.units.push(UnitDef {
-                name: tag.attr("name").ok_or("a Unit without name")?.to_string(),
-                base_unit: Vec::new(),
-            }),
-            ("BaseUnit", false) if in_units => {
-                if let Some(u) = info.units.last_mut() {
-                    u.base_unit = tag.attrs.clone();
-                }
-            }
-            ("ScalarVariable", false) => {
-                let name = tag.attr("name").ok_or("a ScalarVariable without name")?;
-                current = Some((
-                    name.to_string(),
-                    tag.attr("causality").unwrap_or("local").to_string(),
-                    tag.attr("variability").unwrap_or("continuous").to_string(),
-                    tag.attr("initial").map(str::to_string),
-                ));
-            }
-            ("ScalarVariable", true) => current = None,
-            (ty @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration"), false) => {
-                if let Some((name, causality, variability, initial)) = current.take() {
-                    let ty = match ty {
-                        "Real" => VarType::Real {
-                            unit: tag.attr("unit").map(str::to_string),
-                        },
-                        "Integer" => VarType::Integer,
-                        "Boolean" => VarType::Boolean,
-                        "String" => VarType::String,
-                        _ => VarType::Enumeration {
-                            declared_type: tag.attr("declaredType").unwrap_or_default().to_string(),
-                        },
-                    };
-                    info.variables.push(FmuVariable {
-                        name,
-                        causality,
-                        variability,
-                        initial,
-                        ty,
-                    });
-                }
-            }
-            _ => {}
-        }
-    }
-    if info.guid.is_empty() {
-        return Err("no fmiModelDescription element with a guid".into());
-    }
-    Ok(info)
+    use crate::master::VarType as T;
+    let md = crate::master::ModelDescription::parse(xml)?;
+    Ok(FmuInfo {
+        model_name: md.model_name,
+        guid: md.guid,
+        cs_identifier: md.co_simulation,
+        variables: md
+            .variables
+            .into_iter()
+            .map(|v| FmuVariable {
+                name: v.name,
+                causality: v.causality,
+                variability: v.variability,
+                initial: v.initial,
+                ty: match v.var_type {
+                    T::Real => VarType::Real { unit: v.unit },
+                    T::Integer => VarType::Integer,
+                    T::Boolean => VarType::Boolean,
+                    T::String => VarType::String,
+                    T::Enumeration => VarType::Enumeration {
+                        declared_type: v.declared_type.unwrap_or_default(),
+                    },
+                },
+            })
+            .collect(),
+        units: md
+            .units
+            .into_iter()
+            .map(|u| UnitDef {
+                name: u.name,
+                base_unit: u.base_unit,
+            })
+            .collect(),
+    })
 }
 
 /// Read `modelDescription.xml` from an FMU archive.
@@ -1341,7 +1177,7 @@ mod tests {
             "<ssd:Connection startConnector=\"I\" endElement=\"b\" endConnector=\"i\"/>"
         ));
         assert!(ssd.contains("oms:FixedStepMaster"));
-        assert!(xml_tags(&ssd).is_ok());
+        assert!(roxmltree::Document::parse(&ssd).is_ok());
         let ssv = ssv_xml(&sys, b);
         assert!(ssv.contains("<ssv:Integer value=\"2\"/>"));
         assert!(ssv.contains("<ssv:Real value=\"300.0\" unit=\"K\"/>"));

@@ -1,5 +1,5 @@
-//! The reproduction's scenario files and regimes, through the packaged FMU and the `fmi` crate
-//! importer (the same master code as `cargo run --release --example reproduce`).
+//! The reproduction's scenario files and regimes, through the packaged FMU and the crate's
+//! master (the same code as `cargo run --release --example reproduce`).
 //!
 //! * every file in `scenarios/` loads, and a 0.5 s prefix of its first case runs through the FMU;
 //! * with the calibrated parameters (scenarios/calibration.toml: speed mode 2 m/s, 288 K, soil
@@ -14,12 +14,6 @@
 mod calibrate;
 #[path = "../examples/reproduce/diag.rs"]
 mod diag;
-#[path = "../examples/reproduce/fmu.rs"]
-mod fmu;
-#[path = "../examples/reproduce/model.rs"]
-mod model;
-#[path = "../examples/reproduce/scenario.rs"]
-mod scenario;
 #[path = "../examples/reproduce/sim.rs"]
 mod sim;
 
@@ -27,9 +21,8 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use diag::{classify, Regime};
-use fmu::{Fmu, Inputs, NX};
-use scenario::Scenario;
-use sim::{run, Method, Run};
+use origami_robot::master::{Fmu, Scenario};
+use sim::{ix, run_fmu, Run, NX};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -55,29 +48,7 @@ fn fmu() -> &'static Fmu {
 }
 
 fn run_case(sc: &Scenario, lyapunov: bool) -> Run {
-    let u0 = Inputs {
-        v_ref: sc.input("v_ref", 0.0),
-        ..Default::default()
-    };
-    let f = fmu();
-    let mut a = f
-        .instantiate("test", &sc.parameters, &sc.start, &u0)
-        .expect("instantiate");
-    let mut b = lyapunov.then(|| {
-        f.instantiate("perturbed", &sc.parameters, &sc.start, &u0)
-            .expect("instantiate")
-    });
-    let mut x0: [f64; NX] = a.x0;
-    x0[fmu::ix::R_A] += sc.asymmetry;
-    let r = run(
-        sc,
-        &mut a,
-        x0,
-        b.as_mut().map(|p| p as &mut dyn sim::Vf),
-        Method::Dopri { tol_factor: 1.0 },
-    );
-    a.terminate().expect("terminate");
-    r
+    run_fmu(fmu(), sc, lyapunov, 1.0).expect("a robot FMU")
 }
 
 fn scenario_files() -> Vec<PathBuf> {
@@ -118,23 +89,24 @@ fn every_scenario_loads_and_a_prefix_runs_through_the_fmu() {
         assert!(last.x.iter().all(|v| v.is_finite()));
         // The speed servo holds 2 m/s where the scenario asks for it.
         if sc.parameter("drive_mode") == Some(2.0) && sc.input("v_ref", 0.0) == 2.0 {
-            assert!(
-                (last.x[fmu::ix::V] - 2.0).abs() < 0.05,
-                "{}",
-                path.display()
-            );
+            assert!((last.x[ix::V] - 2.0).abs() < 0.05, "{}", path.display());
         }
     }
 }
 
 #[test]
 fn parser_rejects_bad_files() {
-    assert!(Scenario::parse("stop_time = 1\n[forcing]\nwhere = \"patches\"\n").is_err());
-    assert!(Scenario::parse("stop_time = 1\n[terrain]\npatch1 = [1, 0, 0, 1]\n").is_err());
-    assert!(Scenario::parse("stop_time = 1\n[sweep]\nkey = \"rho\"\n").is_err());
-    assert!(Scenario::parse("stop_time = 1\n[analysis]\ntransient = 2\n").is_err());
+    let head = "name = \"t\"\nstop_time = 1\noutput_interval = 0.1\n";
+    for bad in [
+        "[forcing]\nwhere = \"patches\"\n",
+        "[forcing]\nwhere = \"patches\"\n[terrain]\npatches = [[1, 0, 0, 1]]\n",
+        "[sweep]\nkey = \"rho\"\n",
+        "[analysis]\ntransient = 2\n",
+    ] {
+        assert!(Scenario::parse(&format!("{head}{bad}")).is_err(), "{bad}");
+    }
     let sc = Scenario::parse(
-        "stop_time = 10\n[profile]\ntime = [0, 2, 3, 6, 10]\nT_A = [288, 288, 360, 360, 288]\n\
+        "name = \"p\"\nstop_time = 10\noutput_interval = 0.1\n[profile]\ntime = [0, 2, 3, 6, 10]\nT_A = [288, 288, 360, 360, 288]\n\
          [sweep]\nkey = \"plateau\"\nplateau_index = 2\nvalues = [1, 5]\n",
     )
     .unwrap();
@@ -147,9 +119,9 @@ fn parser_rejects_bad_files() {
 #[test]
 fn soil_force_acts_only_on_the_patch() {
     let sc = Scenario::parse(
-        "stop_time = 2.0\noutput_interval = 0.01\n[parameters]\ndrive_mode = 2\n[start]\nv = 2.0\n\
+        "name = \"soil\"\nstop_time = 2.0\noutput_interval = 0.01\n[parameters]\ndrive_mode = 2\n[start]\nv = 2.0\n\
          [inputs]\nv_ref = 2.0\n[forcing]\nwhere = \"patches\"\ndelta2_A = 0.5\ndelta2_B = 0.5\n\
-         [terrain]\npatch1 = [1.0, 2.0, 0.0, 1.0]\n",
+         [terrain]\npatches = [[1.0, 2.0, 0.0, 1.0]]\n",
     )
     .unwrap();
     // The patch covers only the left half-plane y > 0: wheel A (left) is on it between x = 1
@@ -174,8 +146,8 @@ fn soil_force_acts_only_on_the_patch() {
             .collect();
         v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
     };
-    assert!(spread(fmu::ix::R_A, 0.6, 1.0) > 1e-3);
-    assert!(spread(fmu::ix::R_B, 0.6, 1.0) < spread(fmu::ix::R_A, 0.6, 1.0) / 5.0);
+    assert!(spread(ix::R_A, 0.6, 1.0) > 1e-3);
+    assert!(spread(ix::R_B, 0.6, 1.0) < spread(ix::R_A, 0.6, 1.0) / 5.0);
 }
 
 /// The regimes of the five realisations (R_A start + calibrate::ASYMMETRIES) of one case of
@@ -187,8 +159,9 @@ fn regimes(m_g: f64, d2: f64) -> Vec<(Regime, usize, f64)> {
         .map(|&a| {
             let mut sc = base.clone();
             sc.set_parameter("m_G", m_g);
-            sc.forcing.delta2_a = d2;
-            sc.forcing.delta2_b = d2;
+            let f = sc.forcing.as_mut().expect("calibration.toml has [forcing]");
+            f.delta2_a = d2;
+            f.delta2_b = d2;
             sc.asymmetry = a;
             sc
         })
@@ -274,7 +247,7 @@ fn thresholds_tell_periodic_from_chaotic() {
     // A synthetic period-2 sequence and a scattered one.
     let p = |r: f64| {
         let mut x = [0.0; NX];
-        x[fmu::ix::R_A] = r;
+        x[ix::R_A] = r;
         x
     };
     let two: Vec<[f64; NX]> = (0..40).map(|k| p(0.13 + 0.001 * (k % 2) as f64)).collect();

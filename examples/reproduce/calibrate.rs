@@ -1,13 +1,12 @@
 //! The calibration scan of the radial damping xi: the regime of the continuously forced robot
 //! (speed mode 2 m/s, T = 288 K, scenarios/calibration.toml) for a grid of xi and the forcing
-//! cases of Sec. 5, on the pure model with RK4 (160 steps per forcing period), two threads.
+//! cases of Sec. 5, through the FMU and the crate's master (DOPRI5 at the scenario's
+//! tolerances), two threads.
 use std::fmt::Write as _;
 
 use crate::diag::classify;
-use crate::fmu::NX;
-use crate::model::ModelVf;
-use crate::scenario::Scenario;
-use crate::sim::{run, Method};
+use crate::sim::{run_fmu, NX};
+use origami_robot::master::{Fmu, Scenario};
 
 /// One case of the scan: label, m_G, delta2 on A and on B.
 pub const CASES: [(&str, f64, f64, f64); 10] = [
@@ -33,21 +32,6 @@ pub struct Cell {
     pub matches: usize,
 }
 
-fn start_state(vf: &ModelVf, sc: &Scenario) -> [f64; NX] {
-    let mut x = vf.default_state();
-    for (k, v) in &sc.start {
-        let i = [
-            "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
-        ]
-        .iter()
-        .position(|n| n == k)
-        .expect("a state name");
-        x[i] = *v;
-    }
-    x[3] += sc.asymmetry;
-    x
-}
-
 /// Imperfections (added to R_A's start) of the realisations of one scan cell: the regimes
 /// are multistable, so each cell is run from three nearby starts.
 pub const ASYMMETRIES: [f64; 5] = [1e-6, -1e-6, 3e-6, -3e-6, 1e-5];
@@ -69,7 +53,7 @@ fn short(label: &str) -> String {
 }
 
 /// One cell of the scan.
-pub fn scan_cell(base: &Scenario, xi: f64, case: usize, steps: usize) -> Cell {
+pub fn scan_cell(fmu: &Fmu, base: &Scenario, xi: f64, case: usize) -> Cell {
     let (_, m_g, da, db) = CASES[case];
     let mut labels = vec![];
     let mut matches = 0;
@@ -77,21 +61,15 @@ pub fn scan_cell(base: &Scenario, xi: f64, case: usize, steps: usize) -> Cell {
         let mut sc = base.clone();
         sc.set_parameter("xi", xi);
         sc.set_parameter("m_G", m_g);
-        sc.forcing.delta2_a = da;
-        sc.forcing.delta2_b = db;
+        if let Some(f) = sc.forcing.as_mut() {
+            f.delta2_a = da;
+            f.delta2_b = db;
+        }
         sc.asymmetry = asym;
-        let mut a = ModelVf::new(&sc.parameters).expect("model");
-        let mut b = ModelVf::new(&sc.parameters).expect("model");
-        let x0 = start_state(&a, &sc);
-        let r = run(
-            &sc,
-            &mut a,
-            x0,
-            Some(&mut b),
-            Method::Rk4 {
-                steps_per_period: steps,
-            },
-        );
+        let r = run_fmu(fmu, &sc, true, 1.0).unwrap_or_else(|e| crate::sim::Run {
+            failed: Some((0.0, e)),
+            ..Default::default()
+        });
         let pts: Vec<[f64; NX]> = r.sections.iter().map(|s| s.1).collect();
         let (regime, _) = classify(&pts, r.lyapunov);
         let chaotic = regime == crate::diag::Regime::Chaotic;
@@ -116,7 +94,7 @@ pub fn scan_cell(base: &Scenario, xi: f64, case: usize, steps: usize) -> Cell {
 }
 
 /// The whole scan on two threads; returns the cells and a Markdown table.
-pub fn scan(base: &Scenario, xis: &[f64], steps: usize) -> (Vec<Cell>, String) {
+pub fn scan(fmu: &Fmu, base: &Scenario, xis: &[f64]) -> (Vec<Cell>, String) {
     let jobs: Vec<(f64, usize)> = xis
         .iter()
         .flat_map(|&xi| (0..CASES.len()).map(move |c| (xi, c)))
@@ -129,7 +107,7 @@ pub fn scan(base: &Scenario, xis: &[f64], steps: usize) -> (Vec<Cell>, String) {
                     jobs.iter()
                         .skip(k)
                         .step_by(2)
-                        .map(|&(xi, c)| scan_cell(base, xi, c, steps))
+                        .map(|&(xi, c)| scan_cell(fmu, base, xi, c))
                         .collect::<Vec<_>>()
                 })
             })
@@ -183,26 +161,20 @@ pub fn scan(base: &Scenario, xis: &[f64], steps: usize) -> (Vec<Cell>, String) {
 }
 
 /// Debug probe: one case with a small initial asymmetry; R_A, R_B min/max per second.
-pub fn probe(base: &Scenario, xi: f64, m_g: f64, da: f64, db: f64, asym: f64) {
+pub fn probe(fmu: &Fmu, base: &Scenario, xi: f64, m_g: f64, da: f64, db: f64, asym: f64) {
     let mut sc = base.clone();
     sc.set_parameter("xi", xi);
     sc.set_parameter("m_G", m_g);
-    sc.forcing.delta2_a = da;
-    sc.forcing.delta2_b = db;
+    if let Some(f) = sc.forcing.as_mut() {
+        f.delta2_a = da;
+        f.delta2_b = db;
+    }
     sc.output_interval = 0.01;
-    let mut a = ModelVf::new(&sc.parameters).expect("model");
-    let mut x0 = start_state(&a, &sc);
-    x0[3] += asym;
-    let mut b = ModelVf::new(&sc.parameters).expect("model");
-    let r = run(
-        &sc,
-        &mut a,
-        x0,
-        Some(&mut b),
-        Method::Rk4 {
-            steps_per_period: 160,
-        },
-    );
+    sc.asymmetry = asym;
+    let r = match run_fmu(fmu, &sc, true, 1.0) {
+        Ok(r) => r,
+        Err(e) => return println!("failed: {e}"),
+    };
     for (t, x) in r.sections.iter().step_by(20) {
         println!(
             "sec t={t:.3} RA={:.7} RB={:.7} RAd={:.5} RBd={:.5} v={:.6} Phd={:.6}",

@@ -11,8 +11,8 @@
 //!   several 1/s);
 //! * **quasi-periodic / long transient**: more than 8 points with a Lyapunov exponent below the
 //!   threshold; **aperiodic** when no exponent was computed and there are more than 8 points.
-use crate::fmu::NX;
 use crate::sim::distance;
+use crate::sim::NX;
 
 pub const SAME_POINT: f64 = 1e-5;
 pub const MAX_PERIOD: usize = 8;

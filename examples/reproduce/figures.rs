@@ -4,10 +4,11 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use crate::diag::{classify, synchronisation_time, Regime};
-use crate::fmu::{ix, Fmu, NX};
-use crate::scenario::Scenario;
-use crate::sim::{run, Method, Run};
-use crate::svg::{self, Panel, Series, BLACK, BLUE, GREEN, GREY, ORANGE, PURPLE, RED};
+use crate::sim::{ix, par_runs, run_fmu, Run, NX};
+use origami_robot::master::{Fmu, Scenario};
+use origami_robot::plot::{
+    self as svg, Panel, Series, BLACK, BLUE, GREEN, GREY, ORANGE, PURPLE, RED,
+};
 
 /// Figure groups: fig14 writes Figs. 14-18, fig19 Figs. 19-22, fig23 Figs. 23-24, regimes the
 /// FMU regime table at two tolerances.
@@ -31,63 +32,6 @@ impl Ctx<'_> {
         svg::save(&p, svg)?;
         Ok(format!("figure: docs/figures/{name}.svg\n"))
     }
-}
-
-/// Run one case through the FMU (a second instance when `lyapunov`).
-pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Result<Run, String> {
-    let u0 = crate::fmu::Inputs {
-        v_ref: sc.input("v_ref", 0.0),
-        ..Default::default()
-    };
-    let mut a = fmu.instantiate("reference", &sc.parameters, &sc.start, &u0)?;
-    let mut x0 = a.x0;
-    x0[ix::R_A] += sc.asymmetry;
-    let mut b = if lyapunov {
-        Some(fmu.instantiate("perturbed", &sc.parameters, &sc.start, &u0)?)
-    } else {
-        None
-    };
-    let r = run(
-        sc,
-        &mut a,
-        x0,
-        b.as_mut().map(|p| p as &mut dyn crate::sim::Vf),
-        Method::Dopri { tol_factor },
-    );
-    a.terminate()?;
-    if let Some(b) = b {
-        b.terminate()?;
-    }
-    Ok(r)
-}
-
-/// Run many cases on two threads, in order.
-pub fn par_runs(
-    fmu: &Fmu,
-    cases: &[Scenario],
-    lyapunov: bool,
-    tol_factor: f64,
-) -> Result<Vec<Run>, String> {
-    let mut out: Vec<(usize, Result<Run, String>)> = std::thread::scope(|s| {
-        let hs: Vec<_> = (0..2)
-            .map(|k| {
-                s.spawn(move || {
-                    cases
-                        .iter()
-                        .enumerate()
-                        .skip(k)
-                        .step_by(2)
-                        .map(|(i, c)| (i, run_fmu(fmu, c, lyapunov, tol_factor)))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        hs.into_iter()
-            .flat_map(|h| h.join().expect("worker thread"))
-            .collect()
-    });
-    out.sort_by_key(|p| p.0);
-    out.into_iter().map(|p| p.1).collect()
 }
 
 fn col(r: &Run, f: impl Fn(&crate::sim::Row) -> f64) -> Vec<f64> {
@@ -703,7 +647,10 @@ fn fig23(ctx: &Ctx) -> Result<String, String> {
     let tt: Vec<f64> = (0..=400)
         .map(|i| i as f64 * sc.section_period / 400.0)
         .collect();
-    let f = sc.forcing;
+    let fa = sc
+        .forcing
+        .ok_or("the scenario has no [forcing]")?
+        .signal(true);
     let force = Panel::new(
         "(a) F(t) over one period 2pi/100 s (rho = 0)",
         "t [s]",
@@ -713,7 +660,7 @@ fn fig23(ctx: &Ctx) -> Result<String, String> {
         "F",
         BLACK,
         tt.clone(),
-        tt.iter().map(|&t| f.force(t, true)).collect(),
+        tt.iter().map(|&t| fa.value(t)).collect(),
     ));
     let svg = svg::render(
         &format!(
@@ -985,7 +932,7 @@ fn sync_fig(ctx: &Ctx, name: &str) -> Result<String, String> {
             failed_note(&r)
         );
     }
-    let f = sc.forcing;
+    let f = sc.forcing.ok_or("the scenario has no [forcing]")?;
     let svg = svg::render(
         &format!(
             "Fig. {}: F_A with delta2 = {} N, F_B with delta2 = {} N, T = 288 K",
@@ -1025,8 +972,10 @@ fn regimes(ctx: &Ctx) -> Result<String, String> {
     for (label, m_g, da, db) in crate::calibrate::CASES {
         let mut c = base.clone();
         c.set_parameter("m_G", m_g);
-        c.forcing.delta2_a = da;
-        c.forcing.delta2_b = db;
+        if let Some(f) = c.forcing.as_mut() {
+            f.delta2_a = da;
+            f.delta2_b = db;
+        }
         c.asymmetry = crate::calibrate::ASYMMETRIES[0];
         rows.push(label);
         cases.push(c);
@@ -1073,8 +1022,10 @@ fn regimes(ctx: &Ctx) -> Result<String, String> {
         for d0 in [1e-6, 1e-7, 1e-8] {
             let mut c = base.clone();
             c.set_parameter("m_G", m_g);
-            c.forcing.delta2_a = da;
-            c.forcing.delta2_b = db;
+            if let Some(f) = c.forcing.as_mut() {
+                f.delta2_a = da;
+                f.delta2_b = db;
+            }
             c.asymmetry = crate::calibrate::ASYMMETRIES[0];
             c.lyapunov_d0 = d0;
             dcases.push(c);

@@ -1,24 +1,23 @@
-//! Reproduction of the experiments of Sec. 5 of Fonseca & Savi (2020) by driving the packaged
-//! FMU (`target/fmu/OrigamiRobot.fmu`) through the `fmi` crate importer.
+//! Reproduction of the experiments of Sec. 5 of Fonseca & Savi (2020): a front end that runs
+//! the packaged FMU (`target/fmu/OrigamiRobot.fmu`) through the crate's master
+//! ([`origami_robot::master`]) and draws the figures with [`origami_robot::plot`].
 //!
 //! ```text
 //! cargo run --release --example reproduce -- all        # every figure into docs/figures/
 //! cargo run --release --example reproduce -- quick      # shorter runs, coarser sweeps
 //! cargo run --release --example reproduce -- fig11 fig25 ...   # some figures
-//! cargo run --release --example reproduce -- calibrate  # the xi scan (pure model)
+//! cargo run --release --example reproduce -- calibrate  # the xi scan (through the FMU)
 //! ```
 //! Options: `--fmu PATH` (default target/fmu/OrigamiRobot.fmu), `--out DIR` (default
 //! docs/figures).
 mod calibrate;
 mod diag;
 mod figures;
-mod fmu;
-mod model;
-mod scenario;
 mod sim;
-mod svg;
 
 use std::path::PathBuf;
+
+use origami_robot::master::{Fmu, Scenario};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -60,8 +59,9 @@ fn real_main(args: &[String]) -> Result<(), String> {
     let started = Instant::now();
     if targets[0] == "probe" {
         let v: Vec<f64> = targets[1..].iter().map(|s| s.parse().unwrap()).collect();
-        let sc = scenario::Scenario::load(&root().join("scenarios/calibration.toml"))?;
-        calibrate::probe(&sc, v[0], v[1], v[2], v[3], v[4]);
+        let sc = Scenario::load(&root().join("scenarios/calibration.toml"))?;
+        let fmu = Fmu::load(&fmu_path)?;
+        calibrate::probe(&fmu, &sc, v[0], v[1], v[2], v[3], v[4]);
         return Ok(());
     }
     if targets.iter().any(|t| t == "calibrate") {
@@ -69,13 +69,14 @@ fn real_main(args: &[String]) -> Result<(), String> {
         let file = std::env::var("REPRO_CALIBRATION")
             .map(PathBuf::from)
             .unwrap_or_else(|_| root().join("scenarios/calibration.toml"));
-        let sc = scenario::Scenario::load(&file)?;
+        let sc = Scenario::load(&file)?;
         let mut xis: Vec<f64> = targets.iter().filter_map(|t| t.parse().ok()).collect();
         targets.retain(|t| t.parse::<f64>().is_err());
         if xis.is_empty() {
             xis = vec![0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.2, 1.5, 2.0];
         }
-        let (_, table) = calibrate::scan(&sc, &xis, 160);
+        let fmu = Fmu::load(&fmu_path)?;
+        let (_, table) = calibrate::scan(&fmu, &sc, &xis);
         println!("{table}");
         std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
         let stem = file
@@ -99,7 +100,7 @@ fn real_main(args: &[String]) -> Result<(), String> {
             return Err(format!("unknown figure {n}"));
         }
     }
-    let fmu = fmu::Fmu::load(&fmu_path)
+    let fmu = Fmu::load(&fmu_path)
         .map_err(|e| format!("{e}\n(build the FMU first: cargo run --release --bin build-fmu)"))?;
     let ctx = figures::Ctx {
         fmu: &fmu,

@@ -10,6 +10,7 @@ import subprocess
 import numpy as np
 import pytest
 
+from conftest import ROOT
 from test_conformance import STATES
 
 SCENARIO = """
@@ -132,3 +133,63 @@ def test_runner_co_simulation_agrees_with_its_model_exchange(rust_runner, fmu_pa
         assert diff <= 1e-6 * (np.max(np.abs(me[n])) + 1e-3), f"{n}: {diff}"
     # The ramp turns the robot left.
     assert cs["Phi"][-1] > 0.01
+
+
+def _scenario_names():
+    import tomllib
+
+    files = sorted((ROOT / "scenarios").glob("*.toml"))
+    return [(f, tomllib.loads(f.read_text())["name"]) for f in files]
+
+
+def test_runner_runs_every_scenario_file(rust_runner, fmu_path, tmp_path):
+    """Every file in scenarios/ (sweeps: their first case) runs through the README's runner,
+    shortened to 0.1 s, through Model Exchange and Co-Simulation, and the two agree."""
+    files = _scenario_names()
+    assert len(files) >= 15, files
+    out = {}
+    for flag in ["--me", "--cs"]:
+        d = tmp_path / flag.strip("-")
+        r = subprocess.run(
+            [str(rust_runner), "run", "--no-build", flag, "--stop-time", "0.1", "--cases", "1",
+             "--out", str(d)] + [str(f) for f, _ in files],
+            capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+        assert r.stdout.count("scenario finished at t = 0.1 s") == len(files), r.stdout
+        out[flag] = d
+    for f, name in files:
+        # A sweep's first case is written as <name>_1.
+        csv = [p for p in [out["--me"] / f"{name}.csv", out["--me"] / f"{name}_1.csv"] if p.is_file()]
+        assert len(csv) == 1, (f, csv)
+        me = np.genfromtxt(csv[0], delimiter=",", names=True)
+        cs = np.genfromtxt(out["--cs"] / csv[0].name, delimiter=",", names=True)
+        assert me["time"][-1] == pytest.approx(0.1) and len(me) == len(cs) >= 2, f
+        for n in me.dtype.names:
+            assert np.all(np.isfinite(me[n])), (f, n)
+        # The forced scenarios are chaotic (differences grow like e^(40 t)): over 0.1 s the two
+        # solvers stay within 0.3 mm: the CS ramps the 300 rad/s forcing linearly over
+        # communication steps of 0.21 ms (an error of order (omega h)^2), measured 1e-4 m.
+        for n in ["R_A", "R_B", "x_G", "y_G"]:
+            d = np.max(np.abs(me[n] - cs[n]))
+            assert d < 3e-4, (f, n, d)
+
+
+def test_runner_runs_the_closed_loop_system_in_both_interfaces(rust_runner, tmp_path):
+    """The SSP archive of the closed loop through the runner: Co-Simulation at 10 ms and
+    Model Exchange in one integrator (the controller's samples as time events) follow the
+    same path, and both turn onto the square."""
+    ssp = ROOT / "target" / "systems" / "ClosedLoopSquare.ssp"
+    runs = {}
+    for flag in ["--cs", "--me"]:
+        d = tmp_path / flag.strip("-")
+        r = subprocess.run([str(rust_runner), "run", "--no-build", flag, "--stop-time", "12",
+                            "--out", str(d), str(ssp)], capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stdout + r.stderr
+        runs[flag] = np.genfromtxt(d / "ClosedLoopSquare.csv", delimiter=",", names=True)
+    cs, me = runs["--cs"], runs["--me"]
+    assert len(cs) == len(me) == 1201
+    gap = np.max(np.hypot(cs["x_G"] - me["x_G"], cs["y_G"] - me["y_G"]))
+    assert gap < 0.5, gap
+    # By 12 s the robot has passed (16, 0) and turned left towards (16, 16).
+    assert cs["y_G"][-1] > 2.0 and np.max(cs["x_G"]) > 12.0
+    assert np.max(cs["T_A"]) < 363.0 and np.max(cs["T_B"]) < 363.0

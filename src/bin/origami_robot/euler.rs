@@ -145,7 +145,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
         t = t_next;
         push_row(&mut csv, t, &x);
     }
-    crate::create_parent(&o.out)?;
+    if let Some(parent) = o.out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
+    }
     std::fs::write(&o.out, csv).map_err(|e| format!("cannot write {}: {e}", o.out.display()))?;
     println!(
         "euler: {n_steps} steps of {} s to t = {t}; wrote {}",

@@ -1,49 +1,40 @@
-//! `origami-robot`: the scenario runner and the Rust reference integrator.
+//! `origami-robot`: the project's runner, a thin front end over the crate's master
+//! ([`origami_robot::master`]).
 //!
-//! * no arguments, or `fig11 [--scenario FILE] [--no-build]`: build the FMU, load it the way an
-//!   importer does (unzip, `dlopen`, `dlsym`), and integrate the Fig. 11 scenario of Fonseca &
-//!   Savi (2020) through the FMI 2.0 Model Exchange interface;
-//! * `euler --step H --stop T --out CSV [--drive-mode N] [--v0 V] [--set NAME=VALUE]...`:
-//!   fixed-step explicit Euler directly on `Robot::derivatives` (no FMU), the reference the
-//!   Python tests compare fmpy's Euler run against.
+//! * no arguments, or `fig11 [--scenario FILE] [--no-build] [--cs]`: build the FMUs, load
+//!   the robot the way an importer does (unzip, `dlopen`, `dlsym`) and run the Fig. 11
+//!   scenario of Fonseca & Savi (2020) through Model Exchange (or Co-Simulation);
+//! * `run FILE... [options]`: any scenario file (`scenarios/*.toml`) or SSP system
+//!   (`target/systems/*.ssp`);
+//! * `euler ...`: fixed-step explicit Euler directly on the Rust model (no FMU), the
+//!   reference the Python tests compare fmpy's Euler run against.
 #![allow(non_snake_case)]
 
 mod euler;
-mod importer;
-mod plot;
-mod scenario;
-mod scenario_run;
+mod run_cmd;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
+use origami_robot::master::Interface;
 use origami_robot::packaging;
-use origami_robot::robot_fmu::{RobotFmu, MODEL_IDENTIFIER};
+use origami_robot::robot_fmu::MODEL_IDENTIFIER;
 
 /// The crate root (where `Cargo.toml`, `scenarios/` and `target/` are).
 fn project_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// `target/fmu`, next to the cargo profile directory of this executable.
-fn fmu_dir() -> Result<PathBuf, String> {
-    packaging::default_fmu_dir()
-}
-
-/// Build the FMU libraries with cargo, then pack `target/fmu/OrigamiRobot.fmu`.
-fn build_fmu() -> Result<PathBuf, String> {
-    packaging::cargo_build_libraries()?;
-    packaging::build_fmu::<RobotFmu>(&fmu_dir()?)
-        .map_err(|e| format!("packaging the FMU failed: {e}"))
-}
-
 const USAGE: &str = "\
 usage:
   origami-robot [fig11] [--scenario FILE] [--no-build] [--cs]
-      build target/fmu/OrigamiRobot.fmu, load it like an importer and run the scenario
-      (default scenarios/fig11.toml); writes target/scenarios/<name>.csv and .svg;
-      --cs drives the FMU's Co-Simulation interface (fmi2DoStep) instead of integrating
-      its Model Exchange interface
+      build the FMUs (target/fmu/), load OrigamiRobot.fmu like an importer and run the
+      scenario (default scenarios/fig11.toml); writes target/scenarios/<name>.csv and .svg
+  origami-robot run FILE... [--no-build] [--cs | --me] [--out DIR] [--stop-time T]
+                    [--cases N] [--step H]
+      run scenario files (.toml; every case of a sweep, or the first N) or SSP systems
+      (.ssp: Co-Simulation at a communication step H, default 0.01 s, or --me: every
+      FMU's Model Exchange interface in one error-controlled integrator)
   origami-robot euler --step H --stop T --out CSV [--drive-mode 1|2] [--v0 V]
                       [--set NAME=VALUE]...
       fixed-step explicit Euler on the Rust model from Robot::default_state() with the
@@ -53,14 +44,15 @@ usage:
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        None => run_fig11(&[]),
-        Some("fig11") => run_fig11(&args[1..]),
+        None => run(&[], true),
+        Some("fig11") => run(&args[1..], true),
+        Some("run") => run(&args[1..], false),
         Some("euler") => euler::run(&args[1..]),
         Some("-h") | Some("--help") | Some("help") => {
             println!("{USAGE}");
             Ok(())
         }
-        Some(a) if a.starts_with("--") => run_fig11(&args),
+        Some(a) if a.starts_with("--") => run(&args, true),
         Some(other) => Err(format!("unknown command {other:?}\n{USAGE}")),
     };
     match result {
@@ -72,40 +64,60 @@ fn main() -> ExitCode {
     }
 }
 
-fn run_fig11(args: &[String]) -> Result<(), String> {
-    let mut scenario_path = project_root().join("scenarios").join("fig11.toml");
+fn number(flag: &str, v: Option<&String>) -> Result<f64, String> {
+    v.and_then(|s| s.parse::<f64>().ok())
+        .filter(|x| x.is_finite() && *x > 0.0)
+        .ok_or_else(|| format!("{flag} needs a positive number"))
+}
+
+/// `fig11` (one scenario, default Fig. 11) and `run FILE...`.
+fn run(args: &[String], fig11: bool) -> Result<(), String> {
+    let fmu_dir = packaging::default_fmu_dir()?;
+    let target = fmu_dir.parent().unwrap_or(&fmu_dir).to_path_buf();
+    let mut files: Vec<PathBuf> = vec![];
     let mut build = true;
-    let mut interface = scenario_run::Interface::ModelExchange;
+    let mut o = run_cmd::Options {
+        interface: Interface::ModelExchange,
+        out_dir: target.join("scenarios"),
+        stop_time: None,
+        cases: None,
+        step: None,
+        robot_fmu: fmu_dir.join(format!("{MODEL_IDENTIFIER}.fmu")),
+    };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
-            "--scenario" => {
-                scenario_path = PathBuf::from(it.next().ok_or("--scenario needs a file")?);
+            "--scenario" if fig11 => {
+                files.push(PathBuf::from(it.next().ok_or("--scenario needs a file")?))
             }
             "--no-build" => build = false,
-            "--cs" => interface = scenario_run::Interface::CoSimulation,
-            other => return Err(format!("unknown option {other:?}\n{USAGE}")),
+            "--cs" => o.interface = Interface::CoSimulation,
+            "--me" if !fig11 => o.interface = Interface::ModelExchange,
+            "--out" if !fig11 => {
+                o.out_dir = PathBuf::from(it.next().ok_or("--out needs a folder")?)
+            }
+            "--stop-time" if !fig11 => o.stop_time = Some(number(a, it.next())?),
+            "--step" if !fig11 => o.step = Some(number(a, it.next())?),
+            "--cases" if !fig11 => o.cases = Some(number(a, it.next())? as usize),
+            s if s.starts_with("--") => return Err(format!("unknown option {s:?}\n{USAGE}")),
+            f if !fig11 => files.push(PathBuf::from(f)),
+            other => return Err(format!("unexpected argument {other:?}\n{USAGE}")),
         }
     }
-    let fmu = if build {
-        build_fmu()?
-    } else {
-        fmu_dir()?.join(format!("{MODEL_IDENTIFIER}.fmu"))
-    };
-    println!("FMU: {}", fmu.display());
-    let fmu_dir = fmu_dir()?;
-    let target = fmu_dir.parent().unwrap_or(&fmu_dir);
-    let out_dir = target.join("scenarios");
-    scenario_run::run(&fmu, &scenario_path, &out_dir, interface)
-}
-
-/// Create the parent directory of `path`.
-fn create_parent(path: &Path) -> Result<(), String> {
-    if let Some(parent) = path.parent() {
-        if !parent.as_os_str().is_empty() {
-            std::fs::create_dir_all(parent)
-                .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
+    if files.is_empty() {
+        if !fig11 {
+            return Err(format!("run: which files?\n{USAGE}"));
         }
+        files.push(project_root().join("scenarios").join("fig11.toml"));
+    }
+    if build {
+        packaging::cargo_build_libraries()?;
+        packaging::build_fmus(&fmu_dir).map_err(|e| format!("packaging the FMUs failed: {e}"))?;
+    }
+    println!("FMU: {}", o.robot_fmu.display());
+    for f in &files {
+        println!("== {}", f.display());
+        run_cmd::run_file(f, &o)?;
     }
     Ok(())
 }

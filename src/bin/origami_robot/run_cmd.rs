@@ -1,0 +1,223 @@
+//! `origami-robot run FILE...`: scenario files (`.toml`) and SSP systems (`.ssp`) through
+//! the crate's master; a CSV, an SVG and a summary per run.
+use std::path::{Path, PathBuf};
+
+use origami_robot::master::ssp::Ssp;
+use origami_robot::master::{
+    self, Fmu, Interface, MeSim, Recorder, RunOptions, Scenario, Trajectory,
+};
+use origami_robot::plot::{self, Panel, Series, BLUE, RED};
+
+pub struct Options {
+    pub interface: Interface,
+    pub out_dir: PathBuf,
+    /// Override every scenario's stop time [s].
+    pub stop_time: Option<f64>,
+    /// Run only the first N sweep cases.
+    pub cases: Option<usize>,
+    /// Communication step of Co-Simulation [s].
+    pub step: Option<f64>,
+    /// The robot FMU for scenarios that name none.
+    pub robot_fmu: PathBuf,
+}
+
+pub fn run_file(file: &Path, o: &Options) -> Result<(), String> {
+    std::fs::create_dir_all(&o.out_dir).map_err(|e| format!("{}: {e}", o.out_dir.display()))?;
+    match file.extension().and_then(|e| e.to_str()) {
+        Some("ssp") => run_ssp(file, o),
+        Some("toml") => run_scenario(file, o),
+        _ => Err(format!(
+            "{}: expected a .toml scenario or an .ssp system",
+            file.display()
+        )),
+    }
+}
+
+fn run_scenario(file: &Path, o: &Options) -> Result<(), String> {
+    let mut sc = Scenario::load(file)?;
+    if let Some(t) = o.stop_time {
+        sc.stop_time = t;
+        sc.window_end = sc.window_end.min(t);
+        sc.transient = sc.transient.min(0.5 * t);
+        sc.output_interval = sc.output_interval.min(t);
+        sc.validate()
+            .map_err(|e| format!("{}: with --stop-time {t}: {e}", file.display()))?;
+    }
+    let fmu_path = match &sc.fmu {
+        Some(f) => crate::project_root().join(f),
+        None => o.robot_fmu.clone(),
+    };
+    let fmu = Fmu::load(&fmu_path)?;
+    let mut cases = sc.cases();
+    if let Some(n) = o.cases {
+        cases.truncate(n.max(1));
+    }
+    let n = cases.len();
+    for (k, (value, case)) in cases.iter().enumerate() {
+        let label = if n > 1 {
+            format!("{}_{}", sc.name, k + 1)
+        } else {
+            sc.name.clone()
+        };
+        if n > 1 {
+            let key = sc.sweep.as_ref().map_or("", |s| s.key.as_str());
+            println!("case {}/{n}: {key} = {value}", k + 1);
+        }
+        let r = master::run(
+            &fmu,
+            case,
+            RunOptions {
+                interface: o.interface,
+                lyapunov: case.lyapunov && o.interface == Interface::ModelExchange,
+                communication_step: o.step,
+                ..RunOptions::default()
+            },
+        );
+        let csv = o.out_dir.join(format!("{label}.csv"));
+        std::fs::write(&csv, r.trajectory.csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
+        let svg = o.out_dir.join(format!("{label}.svg"));
+        plot::save(&svg, &robot_figure(&label, &r.trajectory))?;
+        summary(&r.trajectory)?;
+        match o.interface {
+            Interface::ModelExchange => {
+                let s = r.stats;
+                println!(
+                    "  integrator (DOPRI5)    = {} steps accepted, {} rejected, {} discarded, {} evaluations",
+                    s.accepted, s.rejected, s.discarded, s.evaluations
+                );
+            }
+            Interface::CoSimulation => println!(
+                "  Co-Simulation          = {} fmi2DoStep calls (the FMU's own error-controlled solver)",
+                r.do_steps
+            ),
+        }
+        if let Some(l) = r.lyapunov {
+            println!("  largest Lyapunov exp.  = {l:.3} 1/s");
+        }
+        println!("  run time               = {:.3} s", r.wall.as_secs_f64());
+        println!("  wrote {} and {}", csv.display(), svg.display());
+        if let Some((t, why)) = r.failed {
+            return Err(format!("{label} stopped at t = {t}: {why}"));
+        }
+    }
+    Ok(())
+}
+
+/// The path of G, the radii and the temperatures (the columns that exist).
+fn robot_figure(title: &str, tr: &Trajectory) -> String {
+    let col = |n: &str| tr.column(n).unwrap_or_default();
+    let t = col("time");
+    let mut path = Panel::new("path of the axle midpoint G", "x_G [m]", "y_G [m]")
+        .with(Series::line("G", BLUE, col("x_G"), col("y_G")));
+    path.equal = true;
+    let radii = Panel::new("wheel radii", "t [s]", "R [m]")
+        .with(Series::line("R_A", BLUE, t.clone(), col("R_A")))
+        .with(Series::line("R_B", RED, t.clone(), col("R_B")));
+    let temps = Panel::new("SMA temperatures", "t [s]", "T [K]")
+        .with(Series::line("T_A", BLUE, t.clone(), col("T_A")))
+        .with(Series::line("T_B", RED, t, col("T_B")));
+    plot::render(title, &[path, radii, temps], 3, 420.0, 360.0)
+}
+
+fn summary(tr: &Trajectory) -> Result<(), String> {
+    let c = |n: &str| tr.column(n);
+    let last = |v: &[f64]| *v.last().unwrap_or(&f64::NAN);
+    let t = c("time")?;
+    println!("scenario finished at t = {} s", last(&t));
+    if let (Ok(phi), Ok(x), Ok(y), Ok(ra), Ok(rb)) =
+        (c("Phi"), c("x_G"), c("y_G"), c("R_A"), c("R_B"))
+    {
+        let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+        println!(
+            "  final heading Phi      = {:.3} deg",
+            last(&phi).to_degrees()
+        );
+        println!(
+            "  final position of G    = ({:.4}, {:.4}) m; lateral offset (y_G - y_G(0)) = {:.4} m",
+            last(&x),
+            last(&y),
+            last(&y) - y.first().unwrap_or(&f64::NAN)
+        );
+        println!(
+            "  smallest radii         = R_A {:.4} m, R_B {:.4} m",
+            min(&ra),
+            min(&rb)
+        );
+    }
+    Ok(())
+}
+
+/// An SSP system: Co-Simulation at a fixed communication step (`--step`, default 0.01 s),
+/// or every FMU's Model Exchange interface in one integrator (`--me`).
+fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
+    let ssp = Ssp::read(file)?;
+    let fmus = ssp.load_fmus()?;
+    let stop = o
+        .stop_time
+        .or(ssp.stop_time)
+        .ok_or("the SSD has no stop time: give --stop-time")?;
+    let t0 = ssp.start_time;
+    let dt = 0.01_f64.min(stop - t0);
+    let mut sys = ssp.system(&fmus, o.interface)?;
+    let cs = o.interface == Interface::CoSimulation;
+    master::initialize(&mut sys, t0, stop, cs.then_some(1e-6))?;
+    let columns: Vec<(String, String)> = ssp
+        .exposed
+        .iter()
+        .map(|(path, name)| (name.clone(), path.clone()))
+        .collect();
+    let mut rec = if columns.is_empty() {
+        Recorder::all(&sys)
+    } else {
+        Recorder::with(columns)
+    };
+    let wall = std::time::Instant::now();
+    let n = ((stop - t0) / dt).round().max(1.0) as usize;
+    let result = if cs {
+        let h = o.step.unwrap_or(dt);
+        let mut sim = master::CsSim::new(sys, t0);
+        rec.sample(&mut sim.sys, t0)?;
+        let r = (1..=n).try_for_each(|k| {
+            let t = if k == n { stop } else { t0 + k as f64 * dt };
+            sim.advance_to(t, h)?;
+            rec.sample(&mut sim.sys, t)
+        });
+        println!(
+            "  Co-Simulation          = {} communication steps of {h} s",
+            sim.steps
+        );
+        r
+    } else {
+        let options = origami_robot::integrate::Options {
+            rtol: 1e-8,
+            atol: 1e-10,
+            ..Default::default()
+        };
+        let mut sim = MeSim::new(sys, t0, stop, options)?;
+        rec.sample(&mut sim.sys, t0)?;
+        let r = (1..=n).try_for_each(|k| {
+            let t = if k == n { stop } else { t0 + k as f64 * dt };
+            sim.advance_to(t)?;
+            rec.sample(&mut sim.sys, t)
+        });
+        let s = sim.stats();
+        println!(
+            "  Model Exchange (DOPRI5) = {} steps accepted, {} rejected, {} events",
+            s.accepted, s.rejected, sim.events
+        );
+        r
+    };
+    let tr = rec.trajectory;
+    let csv = o.out_dir.join(format!("{}.csv", ssp.name));
+    std::fs::write(&csv, tr.csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
+    let svg = o.out_dir.join(format!("{}.svg", ssp.name));
+    plot::save(&svg, &robot_figure(&ssp.name, &tr))?;
+    println!(
+        "system {} to t = {stop} s in {:.3} s",
+        ssp.name,
+        wall.elapsed().as_secs_f64()
+    );
+    summary(&tr)?;
+    println!("  wrote {} and {}", csv.display(), svg.display());
+    result
+}

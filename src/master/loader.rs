@@ -1,0 +1,166 @@
+//! The project's FMU loader: unpack a `.fmu` into a temporary folder, read its model
+//! description, `dlopen` the binary of this platform and resolve the FMI 2.0 functions.
+//! Pure Rust over `zip`, `roxmltree`, `tempfile` and `libc`: it builds with no system
+//! package. (The `fmi` crate stays in the tests as an independent importer.)
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+use super::api::Api;
+use super::description::ModelDescription;
+use super::instance::{Instance, Interface};
+
+/// The `binaries/` folder and library suffix of this platform.
+pub const PLATFORM: (&str, &str) = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+    ("linux64", "so")
+} else if cfg!(all(target_os = "linux", target_arch = "x86")) {
+    ("linux32", "so")
+} else if cfg!(target_os = "macos") {
+    ("darwin64", "dylib")
+} else {
+    ("linux64", "so")
+};
+
+struct Library {
+    handle: *mut c_void,
+    api: Api,
+}
+
+impl Drop for Library {
+    fn drop(&mut self) {
+        // SAFETY: every Instance borrows the Fmu that owns this library.
+        unsafe { libc::dlclose(self.handle) };
+    }
+}
+
+/// An unpacked FMU with its binary loaded. Instances borrow it.
+pub struct Fmu {
+    pub md: ModelDescription,
+    /// Where the archive was unpacked (removed on drop).
+    dir: tempfile::TempDir,
+    resources: CString,
+    me: Option<Library>,
+    cs: Option<Library>,
+}
+
+// dlopen handles and C function pointers are usable from any thread; every instance made
+// from an Fmu is confined to the thread that made it (Instance is not Send).
+unsafe impl Send for Fmu {}
+unsafe impl Sync for Fmu {}
+
+/// `file:///abs/path` with every byte outside RFC 3986's unreserved set (and '/') escaped.
+pub fn file_uri(path: &Path) -> String {
+    let mut uri = String::from("file://");
+    for &b in path.as_os_str().as_encoded_bytes() {
+        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+            uri.push(b as char);
+        } else {
+            uri.push_str(&format!("%{b:02X}"));
+        }
+    }
+    uri
+}
+
+fn open_library(dir: &Path, identifier: &str) -> Result<Library, String> {
+    let (platform, suffix) = PLATFORM;
+    let so: PathBuf = dir
+        .join("binaries")
+        .join(platform)
+        .join(format!("{identifier}.{suffix}"));
+    if !so.is_file() {
+        return Err(format!(
+            "the FMU has no binary for this platform (binaries/{platform}/{identifier}.{suffix})"
+        ));
+    }
+    let path = CString::new(so.as_os_str().as_encoded_bytes()).map_err(|e| e.to_string())?;
+    // SAFETY: dlopen of a NUL-terminated path; the handle is checked.
+    let handle = unsafe { libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    if handle.is_null() {
+        // SAFETY: dlerror returns NULL or a NUL-terminated string.
+        let why = unsafe {
+            let e = libc::dlerror();
+            if e.is_null() {
+                "unknown error".into()
+            } else {
+                CStr::from_ptr(e as *const c_char)
+                    .to_string_lossy()
+                    .into_owned()
+            }
+        };
+        return Err(format!("dlopen {}: {why}", so.display()));
+    }
+    // SAFETY: a live handle of an FMI 2.0 binary.
+    let api = unsafe { Api::resolve(handle) };
+    Ok(Library { handle, api })
+}
+
+impl Fmu {
+    /// Unpack and load the FMU at `path`.
+    pub fn load(path: &Path) -> Result<Fmu, String> {
+        let file = std::fs::File::open(path)
+            .map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+        let mut zip = zip::ZipArchive::new(file)
+            .map_err(|e| format!("{}: not a zip archive: {e}", path.display()))?;
+        let dir = tempfile::Builder::new()
+            .prefix("origami-fmu-")
+            .tempdir()
+            .map_err(|e| format!("cannot make a temporary folder: {e}"))?;
+        zip.extract(dir.path())
+            .map_err(|e| format!("cannot unpack {}: {e}", path.display()))?;
+        let mut xml = String::new();
+        std::fs::File::open(dir.path().join("modelDescription.xml"))
+            .and_then(|mut f| f.read_to_string(&mut xml))
+            .map_err(|e| format!("{}: modelDescription.xml: {e}", path.display()))?;
+        let md = ModelDescription::parse(&xml).map_err(|e| format!("{}: {e}", path.display()))?;
+        let me = md
+            .model_exchange
+            .as_deref()
+            .map(|id| open_library(dir.path(), id))
+            .transpose()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let cs = match (&md.co_simulation, &md.model_exchange) {
+            (Some(c), Some(m)) if c == m => None,
+            (Some(c), _) => {
+                Some(open_library(dir.path(), c).map_err(|e| format!("{}: {e}", path.display()))?)
+            }
+            (None, _) => None,
+        };
+        let resources = CString::new(file_uri(&dir.path().join("resources")))
+            .map_err(|_| "the temporary path holds a NUL byte")?;
+        Ok(Fmu {
+            md,
+            dir,
+            resources,
+            me,
+            cs,
+        })
+    }
+
+    /// The function table used for `interface`.
+    pub fn api(&self, interface: Interface) -> Result<&Api, String> {
+        let lib = match interface {
+            Interface::ModelExchange => self.me.as_ref(),
+            Interface::CoSimulation => self.cs.as_ref().or(self.me.as_ref()),
+        };
+        lib.map(|l| &l.api)
+            .ok_or_else(|| format!("{} has no {interface:?} interface", self.md.model_name))
+    }
+
+    /// The unpacked archive.
+    pub fn dir(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// fmi2Instantiate; the FMU's warnings and errors are printed (everything it logs
+    /// when the environment variable `ORIGAMI_FMU_LOG` is set).
+    pub fn instantiate(&self, name: &str, interface: Interface) -> Result<Instance<'_>, String> {
+        Instance::new(
+            self.api(interface)?,
+            &self.md,
+            name,
+            interface,
+            Some(&self.resources),
+            std::env::var_os("ORIGAMI_FMU_LOG").is_some(),
+        )
+    }
+}

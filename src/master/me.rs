@@ -1,0 +1,249 @@
+//! The Model Exchange master: the continuous states of every FMU of a [`System`] in one
+//! vector, integrated by the crate's Dormand–Prince 5(4) with error control.
+//!
+//! Per evaluation: fmi2SetTime and fmi2SetContinuousStates on every FMU, the signals, the
+//! connections in dependency order, fmi2GetDerivatives. After every accepted step
+//! fmi2CompletedIntegratorStep. The integrator stops on signal breakpoints and time events
+//! (an FMU's nextEventTime), where it handles the event on every FMU (fmi2EnterEventMode,
+//! fmi2NewDiscreteStates until settled, fmi2EnterContinuousTimeMode) and restarts.
+//! Instants a few ulps apart are the same instant (no sliver steps).
+use std::ops::Range;
+
+use super::system::{Failure, Node, System};
+use crate::integrate::{self, Dopri5, EvalError, Options, Stats};
+
+/// FMU node and its slice of the state vector.
+type Slices = Vec<(usize, Range<usize>)>;
+
+struct Eval<'x, 'a> {
+    sys: &'x mut System<'a>,
+    slices: &'x Slices,
+    step_event: &'x mut bool,
+}
+
+fn eval_error(f: Failure) -> EvalError {
+    match f {
+        Failure::Discard(m) => EvalError::Discard(m),
+        Failure::Fatal(m) => EvalError::Fatal(m),
+    }
+}
+
+/// One evaluation of the whole system at (t, x).
+fn evaluate(
+    sys: &mut System,
+    slices: &Slices,
+    t: f64,
+    x: &[f64],
+    dx: &mut [f64],
+) -> Result<(), Failure> {
+    for (node, r) in slices {
+        let Node::Fmu(i) = &sys.nodes[*node] else {
+            unreachable!("only FMUs have states")
+        };
+        i.set_time(t)?;
+        if !r.is_empty() {
+            i.set_continuous_states(&x[r.clone()])?;
+        }
+    }
+    sys.apply_signals(t)?;
+    sys.propagate(t)?;
+    for (node, r) in slices {
+        let Node::Fmu(i) = &sys.nodes[*node] else {
+            unreachable!("only FMUs have states")
+        };
+        if !r.is_empty() {
+            i.get_derivatives(&mut dx[r.clone()])?;
+        }
+    }
+    Ok(())
+}
+
+impl integrate::System for Eval<'_, '_> {
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), EvalError> {
+        evaluate(self.sys, self.slices, t, x, dx).map_err(eval_error)
+    }
+
+    fn accepted(&mut self, _t: f64, _x: &[f64]) -> Result<(), EvalError> {
+        for i in self.sys.fmus() {
+            let (event, stop) = i
+                .completed_integrator_step()
+                .map_err(|e| EvalError::Fatal(e.to_string()))?;
+            if stop {
+                return Err(EvalError::Fatal(format!("{} asked to terminate", i.name)));
+            }
+            *self.step_event |= event;
+        }
+        Ok(())
+    }
+}
+
+/// Initialize every FMU of `sys` together: setup, signals at t0, initialization mode with
+/// the connections propagated in it (so that no FMU ever sees an unset input), exit.
+pub fn initialize(
+    sys: &mut System,
+    t0: f64,
+    stop: f64,
+    tolerance: Option<f64>,
+) -> Result<(), String> {
+    for i in sys.fmus() {
+        i.setup_experiment(tolerance, t0, Some(stop))
+            .map_err(|e| e.to_string())?;
+    }
+    sys.apply_signals(t0).map_err(|e| e.to_string())?;
+    for i in sys.fmus() {
+        i.enter_initialization_mode().map_err(|e| e.to_string())?;
+    }
+    sys.propagate(t0).map_err(|e| e.to_string())?;
+    for i in sys.fmus() {
+        i.exit_initialization_mode().map_err(|e| e.to_string())?;
+    }
+    sys.propagate(t0).map_err(|e| e.to_string())
+}
+
+pub struct MeSim<'a> {
+    pub sys: System<'a>,
+    slices: Slices,
+    pub ig: Dopri5,
+    pub t: f64,
+    pub x: Vec<f64>,
+    dx: Vec<f64>,
+    breakpoints: Vec<f64>,
+    next_breakpoint: usize,
+    time_event: Option<f64>,
+    /// Events handled (time and step events).
+    pub events: usize,
+}
+
+impl<'a> MeSim<'a> {
+    /// Take an initialized system (see [`initialize`]) into continuous-time mode at t0.
+    pub fn new(sys: System<'a>, t0: f64, stop: f64, options: Options) -> Result<MeSim<'a>, String> {
+        let mut slices = Vec::new();
+        let mut n = 0;
+        for (k, node) in sys.nodes.iter().enumerate() {
+            if let Node::Fmu(i) = node {
+                let nx = i.md.derivatives.len();
+                slices.push((k, n..n + nx));
+                n += nx;
+            }
+        }
+        let breakpoints = sys.breakpoints(t0, stop);
+        let mut sim = MeSim {
+            sys,
+            slices,
+            ig: Dopri5::new(n, options),
+            t: t0,
+            x: vec![0.0; n],
+            dx: vec![0.0; n],
+            breakpoints,
+            next_breakpoint: 0,
+            time_event: None,
+            events: 0,
+        };
+        sim.settle_events(false)?;
+        sim.read_states()?;
+        sim.refresh().map_err(|e| format!("at t = {t0}: {e}"))?;
+        Ok(sim)
+    }
+
+    fn read_states(&mut self) -> Result<(), String> {
+        for (node, r) in &self.slices {
+            if let Some(i) = self.sys.fmu(*node) {
+                i.get_continuous_states(&mut self.x[r.clone()])
+                    .map_err(|e| e.to_string())?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The event iteration on every FMU; from continuous-time mode when `enter`.
+    fn settle_events(&mut self, enter: bool) -> Result<(), String> {
+        self.time_event = None;
+        let mut states_changed = false;
+        for i in self.sys.fmus() {
+            if enter {
+                i.enter_event_mode().map_err(|e| e.to_string())?;
+            }
+            let info = i.event_iteration()?;
+            if info.terminateSimulation != 0 {
+                return Err(format!("{} asked to terminate at t = {}", i.name, self.t));
+            }
+            states_changed |= info.valuesOfContinuousStatesChanged != 0;
+            if info.nextEventTimeDefined != 0 {
+                let te = info.nextEventTime;
+                self.time_event = Some(self.time_event.map_or(te, |t: f64| t.min(te)));
+            }
+            i.enter_continuous_time_mode().map_err(|e| e.to_string())?;
+        }
+        if states_changed {
+            self.read_states()?;
+        }
+        self.ig.restart();
+        Ok(())
+    }
+
+    /// Evaluate the system at the current (t, x): every output belongs to this point.
+    pub fn refresh(&mut self) -> Result<(), Failure> {
+        evaluate(&mut self.sys, &self.slices, self.t, &self.x, &mut self.dx)
+    }
+
+    /// The derivatives at the current point (after [`MeSim::refresh`]).
+    pub fn derivatives(&self) -> &[f64] {
+        &self.dx
+    }
+
+    /// Replace the continuous states (e.g. the renormalised twin of a Lyapunov estimate).
+    pub fn set_states(&mut self, x: &[f64]) {
+        self.x.copy_from_slice(x);
+        self.ig.restart();
+    }
+
+    pub fn stats(&self) -> Stats {
+        self.ig.stats
+    }
+
+    /// Integrate to `t_end`, stopping at breakpoints and events on the way; afterwards the
+    /// FMUs are evaluated at the final point.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), String> {
+        while self.t < t_end {
+            while self
+                .breakpoints
+                .get(self.next_breakpoint)
+                .is_some_and(|&b| b <= self.t)
+            {
+                self.next_breakpoint += 1;
+            }
+            let bp = self.breakpoints.get(self.next_breakpoint).copied();
+            let te = self.time_event;
+            let mut target = t_end;
+            if let Some(b) = bp.filter(|&b| b < target) {
+                target = b;
+            }
+            if let Some(e) = te.filter(|&e| e < target) {
+                target = e.max(self.t);
+            }
+            let mut step_event = false;
+            let mut ev = Eval {
+                sys: &mut self.sys,
+                slices: &self.slices,
+                step_event: &mut step_event,
+            };
+            self.ig
+                .step(&mut ev, &mut self.t, &mut self.x, target)
+                .map_err(|e| e.to_string())?;
+            let at_target = self.t >= target;
+            if at_target && bp == Some(target) {
+                // A corner of a signal: the derivative kept from the last step is stale.
+                self.ig.restart();
+            }
+            let timed = at_target && te.is_some_and(|e| e <= target);
+            if timed || step_event {
+                self.refresh()
+                    .map_err(|e| format!("at t = {}: {e}", self.t))?;
+                self.settle_events(true)?;
+                self.events += 1;
+            }
+        }
+        self.refresh()
+            .map_err(|e| format!("at t = {}: {e}", self.t))
+    }
+}

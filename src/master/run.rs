@@ -1,0 +1,411 @@
+//! One scenario through one FMU (the robot by default): the system of the FMU, its input
+//! signals and, when the forcing acts on soil patches, the terrain block; run through Model
+//! Exchange or Co-Simulation; output rows, stroboscopic Poincaré samples and, on request,
+//! the largest Lyapunov exponent from a twin system.
+use std::time::{Duration, Instant};
+
+use super::cs::CsSim;
+use super::instance::Interface;
+use super::loader::Fmu;
+use super::me::{initialize, MeSim};
+use super::record::{Recorder, Trajectory};
+use super::scenario::{Patch, Scenario, Where};
+use super::system::{Block, System};
+use crate::integrate::{Options, Stats};
+
+/// The soil patches: the forcing acts on a wheel while its contact point is on a patch.
+/// Inputs: the contact points; outputs: the soil forces F_A, F_B.
+pub struct Terrain {
+    pub patches: Vec<Patch>,
+    pub force_a: super::signal::Signal,
+    pub force_b: super::signal::Signal,
+}
+
+impl Terrain {
+    pub fn on_patch(&self, x: f64, y: f64) -> bool {
+        self.patches.iter().any(|p| p.contains(x, y))
+    }
+}
+
+impl Block for Terrain {
+    fn inputs(&self) -> &[&'static str] {
+        &["x_contact_A", "y_contact_A", "x_contact_B", "y_contact_B"]
+    }
+    fn outputs(&self) -> &[&'static str] {
+        &["F_A", "F_B"]
+    }
+    fn eval(&mut self, t: f64, u: &[f64], y: &mut [f64]) {
+        y[0] = if self.on_patch(u[0], u[1]) {
+            self.force_a.value(t)
+        } else {
+            0.0
+        };
+        y[1] = if self.on_patch(u[2], u[3]) {
+            self.force_b.value(t)
+        } else {
+            0.0
+        };
+    }
+}
+
+/// The component name of the FMU in a scenario's system.
+pub const COMPONENT: &str = "robot";
+
+/// The FMU of a scenario with its parameters, start values, signals and terrain, not yet
+/// initialized.
+pub fn scenario_system<'a>(
+    fmu: &'a Fmu,
+    sc: &Scenario,
+    interface: Interface,
+) -> Result<System<'a>, String> {
+    let inst = fmu.instantiate(COMPONENT, interface)?;
+    for (k, v) in sc.parameters.iter().chain(&sc.start) {
+        inst.set_number(k, *v)?;
+    }
+    let mut sys = System::new();
+    sys.add_fmu(inst);
+    for (k, s) in &sc.inputs {
+        sys.drive(&format!("{COMPONENT}.{k}"), s.clone())?;
+    }
+    if let Some(f) = sc.forcing {
+        match f.place {
+            Where::Always => {
+                sys.drive(&format!("{COMPONENT}.F_A"), f.signal(true))?;
+                sys.drive(&format!("{COMPONENT}.F_B"), f.signal(false))?;
+            }
+            Where::Patches => {
+                sys.add_block(
+                    "terrain",
+                    Box::new(Terrain {
+                        patches: sc.patches.clone(),
+                        force_a: f.signal(true),
+                        force_b: f.signal(false),
+                    }),
+                );
+                for v in ["x_contact_A", "y_contact_A", "x_contact_B", "y_contact_B"] {
+                    sys.connect(&format!("{COMPONENT}.{v}"), &format!("terrain.{v}"))?;
+                }
+                sys.connect("terrain.F_A", &format!("{COMPONENT}.F_A"))?;
+                sys.connect("terrain.F_B", &format!("{COMPONENT}.F_B"))?;
+            }
+            Where::None => {}
+        }
+    }
+    sys.order()?;
+    Ok(sys)
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    pub interface: Interface,
+    /// Scales the scenario's rtol and atol (Model Exchange).
+    pub tol_factor: f64,
+    /// Estimate the largest Lyapunov exponent with a twin (Model Exchange).
+    pub lyapunov: bool,
+    /// Largest integrator step [s] (Model Exchange).
+    pub h_max: f64,
+    /// Communication step [s] (Co-Simulation; None: the output interval, at most a hundredth
+    /// of the period of the fastest sinusoid the scenario drives).
+    pub communication_step: Option<f64>,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            interface: Interface::ModelExchange,
+            tol_factor: 1.0,
+            lyapunov: false,
+            h_max: 2e-3,
+            communication_step: None,
+        }
+    }
+}
+
+/// Everything a run produces.
+#[derive(Debug, Clone, Default)]
+pub struct Run {
+    pub trajectory: Trajectory,
+    /// The state names, in the FMU's order.
+    pub state_names: Vec<String>,
+    /// Stroboscopic samples (t, states) at k section_period in [transient, window_end].
+    pub sections: Vec<(f64, Vec<f64>)>,
+    /// The same at every half section period.
+    pub half_sections: Vec<(f64, Vec<f64>)>,
+    /// Largest Lyapunov exponent [1/s] over [transient, window_end], when asked.
+    pub lyapunov: Option<f64>,
+    /// ln(d / d0) of each renormalisation period, with the period's end time.
+    pub lyap_log: Vec<(f64, f64)>,
+    pub stats: Stats,
+    /// fmi2DoStep calls (Co-Simulation).
+    pub do_steps: usize,
+    /// The run stopped early (time, reason).
+    pub failed: Option<(f64, String)>,
+    pub wall: Duration,
+}
+
+/// Weights of the distance between two robot states [m]: radii, radial rates over OMEGA,
+/// forward speed over OMEGA and the yaw rate times d over OMEGA; the position and heading
+/// (x, y, Phi) do not count (a shift along the path is neutral).
+pub const OMEGA: f64 = 250.0;
+pub fn state_weight(name: &str) -> f64 {
+    match name {
+        "R_A" | "R_B" => 1.0,
+        "R_A_dot" | "R_B_dot" | "v" => 1.0 / OMEGA,
+        "Phi_dot" => 0.25 / OMEGA,
+        _ => 0.0,
+    }
+}
+
+/// The weighted distance of two states.
+pub fn distance(weights: &[f64], a: &[f64], b: &[f64]) -> f64 {
+    weights
+        .iter()
+        .zip(a.iter().zip(b))
+        .map(|(w, (p, q))| (w * (p - q)).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// The instants of a run: output rows, half-section instants (with whether they are full
+/// sections), all in (0, stop_time].
+struct Instants {
+    times: Vec<f64>,
+    n_out: usize,
+    sections: Vec<(f64, bool)>,
+}
+
+fn instants(sc: &Scenario, with_breakpoints: bool) -> Instants {
+    let p = sc.section_period;
+    let n_out = (sc.stop_time / sc.output_interval * (1.0 + 1e-12)).floor() as usize;
+    let mut times: Vec<f64> = (1..=n_out).map(|k| k as f64 * sc.output_interval).collect();
+    let k0 = (2.0 * sc.transient / p - 1e-9).ceil().max(1.0) as usize;
+    let k1 = (2.0 * sc.window_end / p + 1e-9).floor() as usize;
+    let sections: Vec<(f64, bool)> = if sc.sections {
+        (k0..=k1)
+            .map(|k| (k as f64 * p / 2.0, k % 2 == 0))
+            .collect()
+    } else {
+        vec![]
+    };
+    times.extend(sections.iter().map(|s| s.0));
+    if with_breakpoints {
+        times.extend(sc.breakpoints());
+    }
+    times.push(sc.stop_time);
+    times.retain(|&t| t > 0.0 && t <= sc.stop_time * (1.0 + 1e-12));
+    times.sort_by(f64::total_cmp);
+    times.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * a.abs().max(1.0));
+    Instants {
+        times,
+        n_out,
+        sections,
+    }
+}
+
+/// Run a scenario.
+pub fn run(fmu: &Fmu, sc: &Scenario, opts: RunOptions) -> Run {
+    let wall = Instant::now();
+    let mut out = Run::default();
+    if let Err(e) = run_into(fmu, sc, opts, &mut out) {
+        out.failed = Some((out.trajectory.rows.last().map_or(0.0, |r| r[0]), e));
+    }
+    out.wall = wall.elapsed();
+    out
+}
+
+fn options(sc: &Scenario, opts: &RunOptions) -> Options {
+    Options {
+        rtol: sc.rtol * opts.tol_factor,
+        atol: sc.atol * opts.tol_factor,
+        h_init: 1e-5,
+        h_max: opts.h_max,
+        ..Options::default()
+    }
+}
+
+fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(1.0)
+}
+
+/// The output interval, at most a hundredth of the period of the fastest sinusoid driven.
+pub fn default_communication_step(sc: &Scenario) -> f64 {
+    let w = sc
+        .inputs
+        .iter()
+        .map(|(_, s)| s.max_omega())
+        .chain(
+            sc.forcing
+                .map(|f| f.signal(true).max_omega().max(f.signal(false).max_omega())),
+        )
+        .fold(0.0, f64::max);
+    if w > 0.0 {
+        sc.output_interval
+            .min(2.0 * std::f64::consts::PI / w / 100.0)
+    } else {
+        sc.output_interval
+    }
+}
+
+/// The scenario with its asymmetry turned into a start value of R_A: the radius the FMU
+/// initializes to (a first instance, initialized and freed) plus the asymmetry. The same
+/// for both interfaces (R_A is a state with initial="exact").
+fn with_asymmetry(fmu: &Fmu, sc: &Scenario, interface: Interface) -> Result<Scenario, String> {
+    let mut sys = scenario_system(fmu, sc, interface)?;
+    initialize(&mut sys, 0.0, sc.stop_time, None)?;
+    let r0 = sys.value(0.0, &format!("{COMPONENT}.R_A"))?;
+    for i in sys.fmus() {
+        i.terminate().map_err(|e| e.to_string())?;
+    }
+    let mut c = sc.clone();
+    c.start.retain(|(k, _)| k != "R_A");
+    c.start.push(("R_A".into(), r0 + sc.asymmetry));
+    c.asymmetry = 0.0;
+    Ok(c)
+}
+
+fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result<(), String> {
+    let shifted;
+    let sc = if sc.asymmetry != 0.0 {
+        shifted = with_asymmetry(fmu, sc, opts.interface)?;
+        &shifted
+    } else {
+        sc
+    };
+    let md = &fmu.md;
+    out.state_names = md
+        .states()
+        .iter()
+        .map(|&k| md.variables[k].name.clone())
+        .collect();
+    let weights: Vec<f64> = out.state_names.iter().map(|n| state_weight(n)).collect();
+    let mut sys = scenario_system(fmu, sc, opts.interface)?;
+    let cs = opts.interface == Interface::CoSimulation;
+    initialize(&mut sys, 0.0, sc.stop_time, cs.then_some(sc.rtol))?;
+    let mut rec = Recorder::all(&sys);
+    let plan = instants(sc, cs);
+    if cs {
+        if opts.lyapunov {
+            return Err("the Lyapunov estimate needs Model Exchange".into());
+        }
+        let h = opts
+            .communication_step
+            .unwrap_or_else(|| default_communication_step(sc));
+        let mut sim = CsSim::new(sys, 0.0);
+        rec.sample(&mut sim.sys, 0.0)?;
+        let mut next_out = 1;
+        let mut sec = plan.sections.iter().peekable();
+        let states: Vec<String> = out
+            .state_names
+            .iter()
+            .map(|n| format!("{COMPONENT}.{n}"))
+            .collect();
+        let result = (|| -> Result<(), String> {
+            for &t in &plan.times {
+                sim.advance_to(t, h)?;
+                if sec.peek().is_some_and(|s| same_time(s.0, t)) {
+                    let full = sec.next().is_some_and(|s| s.1);
+                    let x = states
+                        .iter()
+                        .map(|p| sim.sys.value(t, p))
+                        .collect::<Result<Vec<f64>, _>>()?;
+                    if full {
+                        out.sections.push((t, x.clone()));
+                    }
+                    out.half_sections.push((t, x));
+                }
+                if next_out <= plan.n_out && same_time(next_out as f64 * sc.output_interval, t) {
+                    next_out += 1;
+                    rec.sample(&mut sim.sys, t)?;
+                }
+            }
+            Ok(())
+        })();
+        out.do_steps = sim.steps;
+        out.trajectory = std::mem::take(&mut rec.trajectory);
+        result?;
+        for i in sim.sys.fmus() {
+            i.terminate().map_err(|e| e.to_string())?;
+        }
+        return Ok(());
+    }
+    let mut sim = MeSim::new(sys, 0.0, sc.stop_time, options(sc, &opts))?;
+    rec.sample(&mut sim.sys, 0.0)?;
+    let mut twin = if opts.lyapunov {
+        let mut s = scenario_system(fmu, sc, Interface::ModelExchange)?;
+        initialize(&mut s, 0.0, sc.stop_time, None)?;
+        Some(MeSim::new(s, 0.0, sc.stop_time, options(sc, &opts))?)
+    } else {
+        None
+    };
+    let mut twin_started = false;
+    let (mut lyap_sum, mut lyap_time) = (0.0, 0.0);
+    let d0 = sc.lyapunov_d0;
+    let neutral: Vec<bool> = weights.iter().map(|&w| w == 0.0).collect();
+    let mut next_out = 1;
+    let mut sec = plan.sections.iter().peekable();
+    let result = (|| -> Result<(), String> {
+        for &t in &plan.times {
+            sim.advance_to(t)?;
+            if let Some(tw) = twin.as_mut().filter(|_| twin_started) {
+                tw.advance_to(t)
+                    .map_err(|e| format!("the Lyapunov twin: {e}"))?;
+            }
+            if sec.peek().is_some_and(|s| same_time(s.0, t)) {
+                let full = sec.next().is_some_and(|s| s.1);
+                out.half_sections.push((t, sim.x.clone()));
+                if full {
+                    out.sections.push((t, sim.x.clone()));
+                    if let Some(tw) = twin.as_mut() {
+                        let x = &sim.x;
+                        let mut y = tw.x.clone();
+                        if !twin_started {
+                            // The twin starts here, d0 away in R_A.
+                            y.copy_from_slice(x);
+                            let k = out.state_names.iter().position(|n| n == "R_A").unwrap_or(0);
+                            y[k] += d0;
+                            tw.t = t;
+                            twin_started = true;
+                        } else {
+                            let d = distance(&weights, x, &y);
+                            lyap_sum += (d / d0).ln();
+                            out.lyap_log.push((t, (d / d0).ln()));
+                            lyap_time += sc.section_period;
+                            // Back to distance d0 along the current separation; the neutral
+                            // coordinates follow the reference.
+                            for i in 0..y.len() {
+                                y[i] = if neutral[i] {
+                                    x[i]
+                                } else {
+                                    x[i] + (y[i] - x[i]) * d0 / d.max(1e-300)
+                                };
+                            }
+                        }
+                        tw.set_states(&y);
+                        tw.refresh()
+                            .map_err(|e| format!("the Lyapunov twin: {e}"))?;
+                    }
+                }
+            }
+            if next_out <= plan.n_out && same_time(next_out as f64 * sc.output_interval, t) {
+                next_out += 1;
+                rec.sample(&mut sim.sys, t)?;
+            }
+        }
+        Ok(())
+    })();
+    out.stats = sim.stats();
+    if lyap_time > 0.0 {
+        out.lyapunov = Some(lyap_sum / lyap_time);
+    }
+    out.trajectory = std::mem::take(&mut rec.trajectory);
+    result?;
+    for i in sim.sys.fmus() {
+        i.terminate().map_err(|e| e.to_string())?;
+    }
+    if let Some(tw) = &twin {
+        for i in tw.sys.fmus() {
+            i.terminate().map_err(|e| e.to_string())?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,255 @@
+//! Input signals of a scenario, evaluated inside the right-hand side: a constant, or an
+//! offset plus sums of sinusoids, ramps and steps (the paper's soil forcing is a sum of two
+//! sinusoids, Sec. 5), or a piecewise-linear table. Only the corners of ramps, steps and
+//! tables are breakpoints where an integrator must stop; sinusoids never restart it.
+use serde::Deserialize;
+
+/// `a sin(omega t + phase)`: `[amplitude, omega rad/s, phase rad]`.
+pub type Sine = [f64; 3];
+/// `[t0, t1, rise]`: adds 0 before t0, `rise` after t1, linearly in between.
+pub type Ramp = [f64; 3];
+/// `[time, height]`: adds `height` from `time` on.
+pub type Step = [f64; 2];
+
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Analytic {
+    #[serde(default)]
+    pub offset: f64,
+    #[serde(default)]
+    pub sines: Vec<Sine>,
+    #[serde(default)]
+    pub ramps: Vec<Ramp>,
+    #[serde(default)]
+    pub steps: Vec<Step>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Signal {
+    Analytic(Analytic),
+    /// Piecewise linear through (time[i], value[i]), held constant outside.
+    Table {
+        time: Vec<f64>,
+        value: Vec<f64>,
+    },
+}
+
+impl Signal {
+    pub fn constant(v: f64) -> Signal {
+        Signal::Analytic(Analytic {
+            offset: v,
+            ..Analytic::default()
+        })
+    }
+
+    pub fn table(time: Vec<f64>, value: Vec<f64>) -> Result<Signal, String> {
+        if time.is_empty() || time.len() != value.len() {
+            return Err(format!(
+                "a table needs as many values ({}) as times ({}), at least one",
+                value.len(),
+                time.len()
+            ));
+        }
+        if time.windows(2).any(|w| w[1] <= w[0]) {
+            return Err("table times must increase strictly".into());
+        }
+        if time.iter().chain(&value).any(|v| !v.is_finite()) {
+            return Err("a table holds a non-finite number".into());
+        }
+        Ok(Signal::Table { time, value })
+    }
+
+    /// Check an analytic signal's numbers.
+    pub fn validate(&self) -> Result<(), String> {
+        if let Signal::Analytic(a) = self {
+            let all = std::iter::once(a.offset)
+                .chain(a.sines.iter().flatten().copied())
+                .chain(a.ramps.iter().flatten().copied())
+                .chain(a.steps.iter().flatten().copied());
+            if all.clone().any(|v| !v.is_finite()) {
+                return Err("a signal holds a non-finite number".into());
+            }
+            if let Some(r) = a.ramps.iter().find(|r| r[1] <= r[0]) {
+                return Err(format!("ramp {r:?}: t1 must be after t0"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The value at t.
+    pub fn value(&self, t: f64) -> f64 {
+        match self {
+            Signal::Analytic(a) => {
+                let mut v = a.offset;
+                for [amp, w, phase] in &a.sines {
+                    v += amp * (w * t + phase).sin();
+                }
+                for [t0, t1, rise] in &a.ramps {
+                    v += rise * ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
+                }
+                for [ts, h] in &a.steps {
+                    if t >= *ts {
+                        v += h;
+                    }
+                }
+                v
+            }
+            Signal::Table { time, value } => {
+                let k = time.partition_point(|&ti| ti <= t);
+                if k == 0 {
+                    value[0]
+                } else if k == time.len() {
+                    value[k - 1]
+                } else {
+                    let s = (t - time[k - 1]) / (time[k] - time[k - 1]);
+                    value[k - 1] + s * (value[k] - value[k - 1])
+                }
+            }
+        }
+    }
+
+    /// The right-hand slope at t (the one that holds until the next breakpoint).
+    pub fn slope(&self, t: f64) -> f64 {
+        match self {
+            Signal::Analytic(a) => {
+                let mut d = 0.0;
+                for [amp, w, phase] in &a.sines {
+                    d += amp * w * (w * t + phase).cos();
+                }
+                for [t0, t1, rise] in &a.ramps {
+                    if t >= *t0 && t < *t1 {
+                        d += rise / (t1 - t0);
+                    }
+                }
+                d
+            }
+            Signal::Table { time, value } => {
+                let k = time.partition_point(|&ti| ti <= t);
+                if k == 0 || k == time.len() {
+                    0.0
+                } else {
+                    (value[k] - value[k - 1]) / (time[k] - time[k - 1])
+                }
+            }
+        }
+    }
+
+    /// The highest angular frequency of its sinusoids [rad/s] (0 for none).
+    pub fn max_omega(&self) -> f64 {
+        match self {
+            Signal::Analytic(a) => a.sines.iter().map(|s| s[1].abs()).fold(0.0, f64::max),
+            Signal::Table { .. } => 0.0,
+        }
+    }
+
+    /// The instants where the signal or its slope jumps.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match self {
+            Signal::Analytic(a) => a
+                .ramps
+                .iter()
+                .flat_map(|r| [r[0], r[1]])
+                .chain(a.steps.iter().map(|s| s[0]))
+                .collect(),
+            Signal::Table { time, .. } => time.clone(),
+        }
+    }
+}
+
+/// A number (a constant) or a table of analytic terms.
+impl<'de> Deserialize<'de> for Signal {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Signal, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Signal;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number or a table with offset, sines, ramps, steps")
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<Signal, E> {
+                Ok(Signal::constant(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Signal, E> {
+                Ok(Signal::constant(v as f64))
+            }
+            fn visit_map<M: serde::de::MapAccess<'de>>(self, m: M) -> Result<Signal, M::Error> {
+                let a = Analytic::deserialize(serde::de::value::MapAccessDeserializer::new(m))?;
+                let s = Signal::Analytic(a);
+                s.validate().map_err(serde::de::Error::custom)?;
+                Ok(s)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn analytic_terms_and_their_slopes() {
+        let s = Signal::Analytic(Analytic {
+            offset: 1.0,
+            sines: vec![[2.0, 3.0, 0.5]],
+            ramps: vec![[1.0, 3.0, 4.0]],
+            steps: vec![[2.5, -0.5]],
+        });
+        let f = |t: f64| {
+            1.0 + 2.0 * (3.0 * t + 0.5).sin()
+                + 2.0 * ((t - 1.0).clamp(0.0, 2.0))
+                + if t >= 2.5 { -0.5 } else { 0.0 }
+        };
+        for t in [0.0, 0.9, 1.0, 1.7, 2.5, 2.9, 3.0, 7.0] {
+            assert!((s.value(t) - f(t)).abs() < 1e-14, "{t}");
+            // The slope is the one-sided derivative away from the breakpoints.
+            let h = 1e-6;
+            let fd = (f(t + h) - f(t)) / h;
+            if ![2.5].contains(&t) {
+                assert!(
+                    (s.slope(t) - fd).abs() < 1e-4,
+                    "slope at {t}: {} {fd}",
+                    s.slope(t)
+                );
+            }
+        }
+        assert_eq!(s.breakpoints(), vec![1.0, 3.0, 2.5]);
+    }
+
+    #[test]
+    fn tables_interpolate_and_hold() {
+        let s = Signal::table(vec![0.0, 2.0, 3.0], vec![288.0, 288.0, 360.0]).unwrap();
+        assert_eq!(s.value(-1.0), 288.0);
+        assert_eq!(s.value(2.5), 324.0);
+        assert_eq!(s.value(3.0), 360.0);
+        assert_eq!(s.value(9.0), 360.0);
+        assert_eq!(s.slope(2.0), 72.0);
+        assert_eq!(s.slope(1.0), 0.0);
+        assert_eq!(s.slope(3.0), 0.0);
+        assert!(Signal::table(vec![0.0, 0.0], vec![1.0, 2.0]).is_err());
+        assert!(Signal::table(vec![0.0, 1.0], vec![1.0]).is_err());
+        assert!(Signal::table(vec![0.0, 1.0], vec![1.0, f64::NAN]).is_err());
+    }
+
+    #[test]
+    fn parses_numbers_and_tables_and_names_unknown_keys() {
+        #[derive(Deserialize)]
+        struct T {
+            a: Signal,
+            b: Signal,
+        }
+        let t: T =
+            toml::from_str("a = 2\nb = { offset = 1.0, sines = [[10.0, 200.0, 0.0]] }").unwrap();
+        assert_eq!(t.a, Signal::constant(2.0));
+        assert!((t.b.value(0.01) - (1.0 + 10.0 * 2.0f64.sin())).abs() < 1e-12);
+        let e = toml::from_str::<T>("a = 2\nb = { offest = 1.0 }")
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("offest") && e.contains("line 2"), "{e}");
+        let e = toml::from_str::<T>("a = 2\nb = { ramps = [[1.0, 1.0, 1.0]] }")
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("t1 must be after t0"), "{e}");
+    }
+}

@@ -1,0 +1,241 @@
+//! The crate's master through the packed robot FMU (its own loader): restarts at breakpoints
+//! a few ulps from output instants, thousands of breakpoints, analytic forcing inside the
+//! right-hand side against the same forcing as a table, Model Exchange against Co-Simulation,
+//! and the loader's reading of the model description against the `fmi` crate's.
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use fmi::traits::FmiImport;
+use origami_robot::master::{self, Fmu, Interface, RunOptions, Scenario, Signal, VarType};
+
+/// Pack the FMU once per test process into its own folder and load it.
+fn fmu_path() -> &'static PathBuf {
+    static P: OnceLock<PathBuf> = OnceLock::new();
+    P.get_or_init(|| {
+        let dir = origami_robot::packaging::default_fmu_dir()
+            .expect("target dir")
+            .with_file_name("fmu-master-test");
+        origami_robot::packaging::build_fmu::<origami_robot::robot_fmu::RobotFmu>(&dir)
+            .unwrap_or_else(|e| panic!("{e}"))
+    })
+}
+
+fn fmu() -> &'static Fmu {
+    static F: OnceLock<Fmu> = OnceLock::new();
+    F.get_or_init(|| Fmu::load(fmu_path()).unwrap_or_else(|e| panic!("{e}")))
+}
+
+/// A scenario of the speed-driven robot at 2 m/s.
+fn scenario(body: &str) -> Scenario {
+    let mut sc =
+        Scenario::parse(&format!("name = \"t\"\n{body}")).unwrap_or_else(|e| panic!("{e}"));
+    sc.set_parameter("drive_mode", 2.0);
+    sc.start.push(("v".into(), 2.0));
+    sc
+}
+
+fn run(sc: &Scenario, interface: Interface) -> master::Run {
+    let r = master::run(
+        fmu(),
+        sc,
+        RunOptions {
+            interface,
+            ..RunOptions::default()
+        },
+    );
+    assert!(r.failed.is_none(), "{:?}", r.failed);
+    r
+}
+
+/// The case of the one-master issue: a profile corner at 0.018 s and outputs every 0.002 s
+/// (9 x 0.002 = 0.018000000000000002): the two instants are one, no sliver step is taken.
+#[test]
+fn a_breakpoint_a_few_ulps_from_an_output_is_the_same_instant() {
+    assert_ne!(9.0 * 0.002, 0.018);
+    let sc = scenario(
+        "stop_time = 0.05\noutput_interval = 0.002\n[inputs]\nv_ref = 2.0\n\
+         [profile]\ntime = [0.0, 0.018, 0.05]\nT_A = [288.0, 288.0, 300.0]\nT_B = [288.0, 288.0, 288.0]\n",
+    );
+    let r = run(&sc, Interface::ModelExchange);
+    let t = r.trajectory.column("time").unwrap();
+    assert_eq!(t.len(), 26);
+    assert!((t[25] - 0.05).abs() < 1e-15);
+    // T_A follows the profile exactly at every output.
+    let ta = r.trajectory.column("T_A").unwrap();
+    for (ti, v) in t.iter().zip(&ta) {
+        let want = if *ti <= 0.018 {
+            288.0
+        } else {
+            288.0 + 12.0 * (ti - 0.018) / 0.032
+        };
+        assert!((v - want).abs() < 1e-9, "T_A({ti}) = {v}, want {want}");
+    }
+    // The same in Co-Simulation, where the corner splits a communication step.
+    let c = run(&sc, Interface::CoSimulation);
+    assert_eq!(c.trajectory.rows.len(), 26);
+}
+
+/// A wheel temperature 288 + 20 sin(2 pi t) K given (a) as the analytic term, evaluated
+/// inside the right-hand side, and (b) as a table of 4001 points (4000 breakpoints): the
+/// radii agree to the table's interpolation error, and the analytic run needs far fewer
+/// steps (no restart at every corner).
+#[test]
+fn analytic_inputs_need_no_restarts_and_agree_with_a_fine_table() {
+    let w = 2.0 * std::f64::consts::PI;
+    let common = "stop_time = 4.0\noutput_interval = 0.05\n";
+    let analytic = scenario(&format!(
+        "{common}[inputs]\nv_ref = 2.0\nT_B = 288.0\nT_A = {{ offset = 308.0, sines = [[20.0, {w}, 0.0]] }}\n"
+    ));
+    let n = 4000;
+    let times: Vec<f64> = (0..=n).map(|k| 4.0 * k as f64 / n as f64).collect();
+    let mut table = analytic.clone();
+    table.set_input(
+        "T_A",
+        Signal::table(
+            times.clone(),
+            times.iter().map(|t| 308.0 + 20.0 * (w * t).sin()).collect(),
+        )
+        .unwrap(),
+    );
+    assert_eq!(table.breakpoints().len(), n);
+    let a = run(&analytic, Interface::ModelExchange);
+    let b = run(&table, Interface::ModelExchange);
+    // Chord error of the table: 20 K (w h)^2 / 8 with h = 1 ms, 1e-4 K.
+    let ta = a.trajectory.column("T_A").unwrap();
+    let tb = b.trajectory.column("T_A").unwrap();
+    let dt = ta
+        .iter()
+        .zip(&tb)
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max);
+    assert!(dt < 1e-4, "T_A differs by {dt} K");
+    let ra = a.trajectory.column("R_A").unwrap();
+    let rb = b.trajectory.column("R_A").unwrap();
+    let dr = ra
+        .iter()
+        .zip(&rb)
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max);
+    let swing =
+        ra.iter().fold(f64::MIN, |m, v| m.max(*v)) - ra.iter().fold(f64::MAX, |m, v| m.min(*v));
+    assert!(swing > 1e-3, "the temperature moves the wheel: {swing} m");
+    assert!(dr < 1e-6, "R_A differs by {dr} m");
+    // The table run stops at every corner; the analytic one only where its error control says.
+    eprintln!("analytic: {:?}\ntable: {:?}", a.stats, b.stats);
+    assert!(b.stats.accepted >= n && a.stats.accepted < b.stats.accepted);
+}
+
+/// The paper's forcing (Fig. 25) for 0.1 s: Model Exchange through the master's DOPRI5 and
+/// Co-Simulation through the FMU's own solver (forcing ramped with its slope over 0.1 ms
+/// communication steps) agree. Not longer: the forced robot is chaotic, and a difference of
+/// 1e-9 m at 0.05 s grows to centimetres by 0.4 s (measured).
+#[test]
+fn model_exchange_and_co_simulation_agree_on_the_forced_robot() {
+    let sc = scenario(
+        "stop_time = 0.1\noutput_interval = 0.01\nrtol = 1e-9\natol = 1e-11\n[inputs]\nv_ref = 2.0\n\
+         [forcing]\nwhere = \"always\"\ndelta2_A = 0.5\ndelta2_B = 1.5\n",
+    );
+    let me = run(&sc, Interface::ModelExchange);
+    let fa = me.trajectory.column("F_A").unwrap();
+    assert!(fa.iter().any(|f| f.abs() > 5.0), "the forcing is applied");
+    let gap = |h: f64| -> f64 {
+        let cs = master::run(
+            fmu(),
+            &sc,
+            RunOptions {
+                interface: Interface::CoSimulation,
+                communication_step: Some(h),
+                ..RunOptions::default()
+            },
+        );
+        assert!(cs.failed.is_none(), "{:?}", cs.failed);
+        ["R_A", "R_B", "x", "y"]
+            .iter()
+            .map(|n| {
+                let a = me.trajectory.column(n).unwrap();
+                let b = cs.trajectory.column(n).unwrap();
+                a.iter()
+                    .zip(&b)
+                    .map(|(p, q)| (p - q).abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max)
+    };
+    // Within a communication step the FMU ramps the forcing linearly: an error of order
+    // (omega h)^2, so the gap shrinks 100 times for 10 times shorter steps.
+    let (coarse, fine) = (gap(1e-4), gap(1e-5));
+    eprintln!("ME - CS: {coarse:e} m at h = 0.1 ms, {fine:e} m at h = 0.01 ms");
+    assert!(fine < 1e-6, "ME and CS differ by {fine} m");
+    assert!(coarse / fine > 30.0, "{coarse} -> {fine}: not second order");
+}
+
+/// The sections of a run sample the state at multiples of the section period.
+#[test]
+fn poincare_sections_sample_the_trajectory_at_the_period() {
+    let sc = scenario(
+        "stop_time = 1.0\noutput_interval = 0.01\n[inputs]\nv_ref = 2.0\n\
+         [forcing]\nwhere = \"always\"\n[analysis]\ntransient = 0.5\nsection_period = 0.1\n",
+    );
+    let r = run(&sc, Interface::ModelExchange);
+    let t: Vec<f64> = r.sections.iter().map(|s| s.0).collect();
+    assert_eq!(t.len(), 6, "{t:?}");
+    for (k, ts) in t.iter().enumerate() {
+        assert!((ts - (0.5 + 0.1 * k as f64)).abs() < 1e-12, "{t:?}");
+    }
+    assert_eq!(r.half_sections.len(), 11);
+    // A section at an output instant holds the same state as the output row.
+    let ra = r.trajectory.column("R_A").unwrap();
+    let i_ra = r.state_names.iter().position(|n| n == "R_A").unwrap();
+    assert_eq!(r.sections[0].1[i_ra], ra[50]);
+}
+
+/// Bad scenarios fail with a message that names the problem, and nothing runs.
+#[test]
+fn a_scenario_naming_what_the_fmu_lacks_is_refused_by_name() {
+    for (body, why) in [
+        (
+            "stop_time = 1.0\noutput_interval = 0.1\n[inputs]\nT_C = 300.0\n",
+            "T_C",
+        ),
+        (
+            "stop_time = 1.0\noutput_interval = 0.1\n[parameters]\nxi = -1.0\n",
+            "xi",
+        ),
+        (
+            "stop_time = 1.0\noutput_interval = 0.1\n[inputs]\nT_A = 0.0\n",
+            "T_A",
+        ),
+    ] {
+        let r = master::run(fmu(), &scenario(body), RunOptions::default());
+        let (_, e) = r.failed.unwrap_or_else(|| panic!("{body}: not refused"));
+        assert!(e.contains(why), "{body}: {e}");
+    }
+}
+
+/// The loader reads the model description as the `fmi` crate (an independent importer)
+/// does: the same variables, value references, causalities and state order.
+#[test]
+fn the_loader_reads_what_the_fmi_crate_reads() {
+    let imp: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(fmu_path()).unwrap();
+    let theirs = imp.model_description();
+    let ours = &fmu().md;
+    assert_eq!(ours.guid, theirs.guid);
+    let vars = theirs.get_model_variables().collect::<Vec<_>>();
+    assert_eq!(ours.variables.len(), vars.len());
+    for (a, b) in ours.variables.iter().zip(&vars) {
+        assert_eq!(a.name, b.name);
+        assert_eq!(a.vr, b.value_reference, "{}", a.name);
+        assert_eq!(
+            a.causality,
+            format!("{:?}", b.causality)
+                .to_lowercase()
+                .replace("calculatedparameter", "calculatedParameter"),
+            "{}",
+            a.name
+        );
+        let real = matches!(b.elem, fmi::fmi2::schema::ScalarVariableElement::Real(_));
+        assert_eq!(a.var_type == VarType::Real, real, "{}", a.name);
+    }
+    assert_eq!(ours.states().len(), theirs.num_states());
+    assert_eq!(ours.n_event_indicators, theirs.num_event_indicators());
+}
