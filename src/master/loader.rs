@@ -94,19 +94,25 @@ fn open_library(dir: &Path, identifier: &str) -> Result<Library, String> {
     Ok(Library { handle, api })
 }
 
+/// Unpack the zip archive at `path` (an FMU, an SSP) into a new temporary folder.
+pub(super) fn unpack(path: &Path, prefix: &str) -> Result<tempfile::TempDir, String> {
+    let file =
+        std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let mut zip = zip::ZipArchive::new(file)
+        .map_err(|e| format!("{}: not a zip archive: {e}", path.display()))?;
+    let dir = tempfile::Builder::new()
+        .prefix(prefix)
+        .tempdir()
+        .map_err(|e| format!("cannot make a temporary folder: {e}"))?;
+    zip.extract(dir.path())
+        .map_err(|e| format!("cannot unpack {}: {e}", path.display()))?;
+    Ok(dir)
+}
+
 impl Fmu {
     /// Unpack and load the FMU at `path`.
     pub fn load(path: &Path) -> Result<Fmu, String> {
-        let file = std::fs::File::open(path)
-            .map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-        let mut zip = zip::ZipArchive::new(file)
-            .map_err(|e| format!("{}: not a zip archive: {e}", path.display()))?;
-        let dir = tempfile::Builder::new()
-            .prefix("origami-fmu-")
-            .tempdir()
-            .map_err(|e| format!("cannot make a temporary folder: {e}"))?;
-        zip.extract(dir.path())
-            .map_err(|e| format!("cannot unpack {}: {e}", path.display()))?;
+        let dir = unpack(path, "origami-fmu-")?;
         let mut xml = String::new();
         std::fs::File::open(dir.path().join("modelDescription.xml"))
             .and_then(|mut f| f.read_to_string(&mut xml))

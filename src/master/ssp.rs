@@ -88,15 +88,7 @@ fn read_text(path: &Path) -> Result<String, String> {
 impl Ssp {
     /// Unpack and read the archive at `path`.
     pub fn read(path: &Path) -> Result<Ssp, String> {
-        let file = std::fs::File::open(path)
-            .map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
-        let dir = tempfile::Builder::new()
-            .prefix("origami-ssp-")
-            .tempdir()
-            .map_err(|e| format!("cannot make a temporary folder: {e}"))?;
-        zip.extract(dir.path())
-            .map_err(|e| format!("cannot unpack {}: {e}", path.display()))?;
+        let dir = super::loader::unpack(path, "origami-ssp-")?;
         Ssp::from_folder(dir).map_err(|e| format!("{}: {e}", path.display()))
     }
 
