@@ -212,6 +212,14 @@ fn model_exchange(f: &Fmus, wp: &[(f64, f64)], t_end: f64) -> Run {
     for k in 1..n {
         let t = k as f64 * t_s;
         sim.advance_to(t).unwrap();
+        // The sample at t was handled at t (a time event), and the next one is announced.
+        let next = sim
+            .next_time_event()
+            .expect("the controller announces its next sample");
+        assert!(
+            (next - (t + t_s)).abs() < 1e-9 * t.max(1.0),
+            "at {t}: next event {next}"
+        );
         trace.push(sample(&mut sim.sys, t));
     }
     assert!(
@@ -356,4 +364,34 @@ fn faults_are_flagged_and_nothing_runs_away() {
     // Straight on: the robot keeps its heading and speed (x grows by about 2 m/s).
     let (t, x, y) = *weak.path.last().unwrap();
     assert!(x > 1.8 * t && y.abs() < 1.0, "({x}, {y}) at t = {t}");
+}
+
+/// The slalom of `ClosedLoopSlalom.ssp` (six gates 24 m apart, 5 m either side of the x
+/// axis) through the FMUs: every gate passed within 2 m in Co-Simulation (10 ms) and in
+/// Model Exchange, T_max never exceeded, and the path crosses the axis between the gates.
+#[test]
+fn the_slalom_passes_every_gate_in_both_interfaces() {
+    let f = fmus();
+    let gates: Vec<(f64, f64)> = (1..=6)
+        .map(|k| (24.0 * f64::from(k), if k % 2 == 1 { 5.0 } else { -5.0 }))
+        .collect();
+    for (name, run) in [
+        ("CS 10 ms", co_simulation(&f, &gates, 0.01, 100.0)),
+        ("ME", model_exchange(&f, &gates, 100.0)),
+    ] {
+        eprintln!(
+            "{name}: closest {:?} m, peak {:.2} K",
+            run.closest, run.t_peak
+        );
+        for (k, d) in run.closest.iter().enumerate() {
+            assert!(*d < 2.0, "{name}: gate {k} missed by {d} m");
+        }
+        assert!(run.t_peak < 363.0, "{name}: T_max exceeded: {}", run.t_peak);
+        let crossings = run
+            .path
+            .windows(2)
+            .filter(|w| w[0].2.signum() != w[1].2.signum())
+            .count();
+        assert!(crossings >= 5, "{name}: {crossings} crossings of the axis");
+    }
 }

@@ -239,3 +239,61 @@ fn the_loader_reads_what_the_fmi_crate_reads() {
     assert_eq!(ours.states().len(), theirs.num_states());
     assert_eq!(ours.n_event_indicators, theirs.num_event_indicators());
 }
+
+/// The SSP writer's archive read back by the master's SSP reader: components, parameter
+/// sets (the waypoints), connections, exposed connectors and stop time as written; then the
+/// system run from the archive in Co-Simulation follows the square's first edge and turns.
+#[test]
+fn an_ssp_archive_reads_back_and_runs() {
+    let dir = origami_robot::packaging::default_fmu_dir()
+        .expect("target dir")
+        .with_file_name("ssp-master-test");
+    origami_robot::packaging::build_fmus(&dir).unwrap_or_else(|e| panic!("{e}"));
+    let spec = origami_robot::ssp::closed_loop_square();
+    let path = origami_robot::ssp::write_ssp(&spec, &dir, &dir).unwrap_or_else(|e| panic!("{e}"));
+    let ssp = master::ssp::Ssp::read(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(ssp.name, "ClosedLoopSquare");
+    assert_eq!(ssp.stop_time, Some(40.0));
+    let names: Vec<&str> = ssp.components.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names.len(), 3);
+    for n in ["robot", "heater", "controller"] {
+        assert!(names.contains(&n), "{names:?}");
+    }
+    let controller = ssp
+        .components
+        .iter()
+        .find(|c| c.name == "controller")
+        .unwrap();
+    let p = |k: &str| {
+        controller
+            .parameters
+            .iter()
+            .find(|(n, _)| n == k)
+            .map(|(_, v)| *v)
+    };
+    assert_eq!(p("n_wp"), Some(4.0));
+    assert_eq!((p("x_wp[2]"), p("y_wp[2]")), (Some(16.0), Some(16.0)));
+    let robot = ssp.components.iter().find(|c| c.name == "robot").unwrap();
+    assert!(robot.parameters.contains(&("drive_mode".to_string(), 2.0)));
+    assert!(ssp
+        .connections
+        .contains(&("heater.T_A".to_string(), "robot.T_A".to_string())));
+    assert!(ssp
+        .exposed
+        .iter()
+        .any(|(from, name)| from == "robot.Phi" && name == "Phi"));
+    let fmus = ssp.load_fmus().unwrap();
+    let mut sys = ssp.system(&fmus, Interface::CoSimulation).unwrap();
+    master::initialize(&mut sys, 0.0, 40.0, Some(1e-6)).unwrap();
+    assert_eq!(
+        sys.value(0.0, "robot.T_A").unwrap(),
+        sys.value(0.0, "heater.T_A").unwrap()
+    );
+    let mut sim = master::CsSim::new(sys, 0.0);
+    sim.advance_to(12.0, 0.01).unwrap();
+    let (x, y) = (
+        sim.sys.value(12.0, "robot.x_G").unwrap(),
+        sim.sys.value(12.0, "robot.y_G").unwrap(),
+    );
+    assert!(x > 12.0 && y > 2.0, "({x}, {y}) after 12 s");
+}

@@ -1,5 +1,5 @@
-//! The FMI 2.0 functions a master calls, as one table of C function pointers: resolved with
-//! `dlsym` from a loaded binary ([`crate::master::Fmu`]), or taken from FMI functions
+//! The FMI 2.0 functions a master calls, as one table of C function pointers: resolved from
+//! a loaded binary with `libloading` ([`crate::master::Fmu`]), or taken from FMI functions
 //! compiled into the same program ([`crate::fmi2_api!`], for tests of the FMI layer in
 //! process). Statuses travel as plain `c_int` (an out-of-range value from a foreign binary
 //! must not become an invalid Rust enum).
@@ -37,21 +37,17 @@ macro_rules! api_table {
         }
 
         impl Api {
-            /// Resolve every function with `dlsym`.
+            /// Resolve every function of a loaded binary.
             ///
             /// # Safety
-            /// `handle` must be a live `dlopen` handle of an FMI 2.0 binary whose exported
-            /// `fmi2*` symbols have the standard's signatures.
-            pub unsafe fn resolve(handle: *mut c_void) -> Api {
+            /// `lib` must be an FMI 2.0 binary whose exported `fmi2*` symbols have the
+            /// standard's signatures, and it must outlive every use of the table.
+            pub unsafe fn resolve(lib: &libloading::Library) -> Api {
                 Api {
-                    $($field: {
-                        let p = libc::dlsym(handle, concat!($sym, "\0").as_ptr() as *const c_char);
-                        if p.is_null() {
-                            None
-                        } else {
-                            Some(std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p))
-                        }
-                    },)*
+                    $($field: lib
+                        .get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>(concat!($sym, "\0").as_bytes())
+                        .ok()
+                        .map(|f| *f),)*
                 }
             }
 

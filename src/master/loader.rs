@@ -1,8 +1,8 @@
 //! The project's FMU loader: unpack a `.fmu` into a temporary folder, read its model
-//! description, `dlopen` the binary of this platform and resolve the FMI 2.0 functions.
-//! Pure Rust over `zip`, `roxmltree`, `tempfile` and `libc`: it builds with no system
+//! description, load the binary of this platform and resolve the FMI 2.0 functions.
+//! Pure Rust over `zip`, `roxmltree`, `tempfile` and `libloading`: it builds with no system
 //! package. (The `fmi` crate stays in the tests as an independent importer.)
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::CString;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
@@ -21,16 +21,11 @@ pub const PLATFORM: (&str, &str) = if cfg!(all(target_os = "linux", target_arch 
     ("linux64", "so")
 };
 
+/// A loaded binary and its functions (the table is valid while the library is loaded:
+/// every Instance borrows the Fmu that owns both).
 struct Library {
-    handle: *mut c_void,
     api: Api,
-}
-
-impl Drop for Library {
-    fn drop(&mut self) {
-        // SAFETY: every Instance borrows the Fmu that owns this library.
-        unsafe { libc::dlclose(self.handle) };
-    }
+    _lib: libloading::Library,
 }
 
 /// An unpacked FMU with its binary loaded. Instances borrow it.
@@ -43,7 +38,7 @@ pub struct Fmu {
     cs: Option<Library>,
 }
 
-// dlopen handles and C function pointers are usable from any thread; every instance made
+// A loaded library and C function pointers are usable from any thread; every instance made
 // from an Fmu is confined to the thread that made it (Instance is not Send).
 unsafe impl Send for Fmu {}
 unsafe impl Sync for Fmu {}
@@ -72,26 +67,13 @@ fn open_library(dir: &Path, identifier: &str) -> Result<Library, String> {
             "the FMU has no binary for this platform (binaries/{platform}/{identifier}.{suffix})"
         ));
     }
-    let path = CString::new(so.as_os_str().as_encoded_bytes()).map_err(|e| e.to_string())?;
-    // SAFETY: dlopen of a NUL-terminated path; the handle is checked.
-    let handle = unsafe { libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-    if handle.is_null() {
-        // SAFETY: dlerror returns NULL or a NUL-terminated string.
-        let why = unsafe {
-            let e = libc::dlerror();
-            if e.is_null() {
-                "unknown error".into()
-            } else {
-                CStr::from_ptr(e as *const c_char)
-                    .to_string_lossy()
-                    .into_owned()
-            }
-        };
-        return Err(format!("dlopen {}: {why}", so.display()));
-    }
-    // SAFETY: a live handle of an FMI 2.0 binary.
-    let api = unsafe { Api::resolve(handle) };
-    Ok(Library { handle, api })
+    // SAFETY: loading runs the library's initialisers; an FMU binary is trusted code, as
+    // for any importer.
+    let lib = unsafe { libloading::Library::new(&so) }
+        .map_err(|e| format!("cannot load {}: {e}", so.display()))?;
+    // SAFETY: an FMI 2.0 binary; the table lives no longer than `lib` (both in Library).
+    let api = unsafe { Api::resolve(&lib) };
+    Ok(Library { api, _lib: lib })
 }
 
 /// Unpack the zip archive at `path` (an FMU, an SSP) into a new temporary folder.

@@ -197,6 +197,11 @@ impl<'a> MeSim<'a> {
         self.ig.restart();
     }
 
+    /// The next time event some FMU announced (its nextEventTime), if any.
+    pub fn next_time_event(&self) -> Option<f64> {
+        self.time_event
+    }
+
     pub fn stats(&self) -> Stats {
         self.ig.stats
     }
@@ -230,12 +235,9 @@ impl<'a> MeSim<'a> {
             self.ig
                 .step(&mut ev, &mut self.t, &mut self.x, target)
                 .map_err(|e| e.to_string())?;
-            let at_target = self.t >= target;
-            if at_target && bp == Some(target) {
-                // A corner of a signal: the derivative kept from the last step is stale.
-                self.ig.restart();
-            }
-            let timed = at_target && te.is_some_and(|e| e <= target);
+            // At a signal's corner the step ends; the derivative kept for the next step was
+            // evaluated there with the signal's value from the corner on, so no restart.
+            let timed = self.t >= target && te.is_some_and(|e| e <= target);
             if timed || step_event {
                 self.refresh()
                     .map_err(|e| format!("at t = {}: {e}", self.t))?;

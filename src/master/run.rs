@@ -193,8 +193,9 @@ fn instants(sc: &Scenario, with_breakpoints: bool) -> Instants {
     }
     times.push(sc.stop_time);
     times.retain(|&t| t > 0.0 && t <= sc.stop_time * (1.0 + 1e-12));
+    // Sorted; an instant listed twice is reached once (advancing to where the run is does
+    // nothing but evaluate).
     times.sort_by(f64::total_cmp);
-    times.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * a.abs().max(1.0));
     Instants {
         times,
         n_out,
@@ -408,4 +409,69 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sc(extra: &str) -> Scenario {
+        Scenario::parse(&format!(
+            "name = \"s\"\nstop_time = 1.0\noutput_interval = 0.01\n{extra}"
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn the_communication_step_resolves_the_fastest_sinusoid() {
+        assert_eq!(default_communication_step(&sc("")), 0.01);
+        let forced = sc("[forcing]\nwhere = \"always\"\n");
+        let want = 2.0 * std::f64::consts::PI / 300.0 / 100.0;
+        assert!((default_communication_step(&forced) - want).abs() < 1e-15);
+        let input = sc("[inputs]\nT_A = { offset = 300.0, sines = [[1.0, 5000.0, 0.0]] }\n");
+        let want = 2.0 * std::f64::consts::PI / 5000.0 / 100.0;
+        assert!((default_communication_step(&input) - want).abs() < 1e-15);
+        // Slow sinusoids leave the output interval.
+        let slow = sc("[inputs]\nT_A = { offset = 300.0, sines = [[1.0, 1.0, 0.0]] }\n");
+        assert_eq!(default_communication_step(&slow), 0.01);
+    }
+
+    #[test]
+    fn instants_hold_outputs_sections_and_corners() {
+        let s = sc(
+            "[profile]\ntime = [0.0, 0.123, 1.0]\nT_A = [300.0, 310.0, 310.0]\n\
+                    [analysis]\ntransient = 0.5\nsection_period = 0.2\n",
+        );
+        let me = instants(&s, false);
+        let cs = instants(&s, true);
+        assert_eq!(me.n_out, 100);
+        assert!(!me.times.contains(&0.123) && cs.times.contains(&0.123));
+        let secs: Vec<(f64, bool)> = me.sections.clone();
+        assert_eq!(secs.len(), 6);
+        assert!((secs[0].0 - 0.5).abs() < 1e-12 && !secs[0].1);
+        assert!((secs[1].0 - 0.6).abs() < 1e-12 && secs[1].1);
+        assert_eq!(*me.times.last().unwrap(), 1.0);
+        assert!(me.times.windows(2).all(|w| w[0] <= w[1]));
+        assert!(instants(&sc(""), false).sections.is_empty());
+    }
+
+    #[test]
+    fn the_distance_weighs_radii_and_rates_not_position() {
+        let names = [
+            "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+        ];
+        let w: Vec<f64> = names.iter().map(|n| state_weight(n)).collect();
+        let a = [0.0; 9];
+        let mut b = [0.0; 9];
+        b[0] = 5.0;
+        b[2] = 1.0;
+        assert_eq!(distance(&w, &a, &b), 0.0);
+        b[3] = 3e-3;
+        b[4] = 4e-3;
+        assert!((distance(&w, &a, &b) - 5e-3).abs() < 1e-15);
+        b[7] = OMEGA;
+        assert!((distance(&w, &a, &b) - (25e-6_f64 + 1.0).sqrt()).abs() < 1e-12);
+        b[6] = OMEGA;
+        assert!((distance(&w, &a, &b) - (25e-6_f64 + 1.0 + 0.0625).sqrt()).abs() < 1e-12);
+    }
 }
