@@ -297,3 +297,85 @@ fn an_ssp_archive_reads_back_and_runs() {
     );
     assert!(x > 12.0 && y > 2.0, "({x}, {y}) after 12 s");
 }
+
+/// A block that outputs 0.01 t N.m (no inputs), and one that echoes its input.
+struct Ramp;
+impl master::Block for Ramp {
+    fn inputs(&self) -> &[&'static str] {
+        &[]
+    }
+    fn outputs(&self) -> &[&'static str] {
+        &["y"]
+    }
+    fn eval(&mut self, t: f64, _u: &[f64], y: &mut [f64]) {
+        y[0] = 0.01 * t;
+    }
+}
+struct Echo;
+impl master::Block for Echo {
+    fn inputs(&self) -> &[&'static str] {
+        &["u"]
+    }
+    fn outputs(&self) -> &[&'static str] {
+        &["y"]
+    }
+    fn eval(&mut self, _t: f64, u: &[f64], y: &mut [f64]) {
+        y[0] = u[0];
+    }
+}
+
+/// Connections are propagated in dependency order, whatever order they were made in: in
+/// torque mode the robot's `tau_A_applied` depends on its input `tau_A` (the model
+/// description says so), so the echo must see the torque set at this instant, not the last.
+#[test]
+fn connections_follow_the_output_dependencies() {
+    let inst = fmu()
+        .instantiate("robot", Interface::ModelExchange)
+        .unwrap();
+    inst.set_number("drive_mode", 1.0).unwrap();
+    let mut sys = master::System::new();
+    sys.add_fmu(inst);
+    sys.add_block("ramp", Box::new(Ramp));
+    sys.add_block("echo", Box::new(Echo));
+    // Deliberately listed consumer first.
+    sys.connect("robot.tau_A_applied", "echo.u").unwrap();
+    sys.connect("echo.y", "robot.F_B").unwrap();
+    sys.connect("ramp.y", "robot.tau_A").unwrap();
+    sys.order().unwrap();
+    master::initialize(&mut sys, 0.0, 1.0, None).unwrap();
+    for t in [0.3, 0.7] {
+        sys.propagate(t).unwrap();
+        assert_eq!(sys.value(t, "robot.tau_A_applied").unwrap(), 0.01 * t);
+        assert_eq!(sys.value(t, "echo.y").unwrap(), 0.01 * t, "at {t}");
+        assert_eq!(sys.value(t, "robot.F_B").unwrap(), 0.01 * t, "at {t}");
+    }
+    // A loop through a feedthrough is refused by name.
+    let inst = fmu()
+        .instantiate("robot", Interface::ModelExchange)
+        .unwrap();
+    inst.set_number("drive_mode", 1.0).unwrap();
+    let mut sys = master::System::new();
+    sys.add_fmu(inst);
+    sys.add_block("echo", Box::new(Echo));
+    sys.connect("robot.tau_A_applied", "echo.u").unwrap();
+    sys.connect("echo.y", "robot.tau_A").unwrap();
+    let e = sys.order().unwrap_err();
+    assert!(
+        e.contains("algebraic loop") && e.contains("tau_A_applied"),
+        "{e}"
+    );
+}
+
+/// The instants a signal asks the integrator to stop at: its corners after t0, up to t1.
+#[test]
+fn signal_breakpoints_are_the_corners_ahead() {
+    let sc = scenario(
+        "stop_time = 1.0\noutput_interval = 0.1\n[inputs]\nv_ref = 2.0\n\
+         tau_A = { steps = [[0.25, 0.001]] }\n\
+         [profile]\ntime = [0.0, 0.5, 1.0]\nT_A = [288.0, 300.0, 300.0]\n",
+    );
+    let sys = master::run::scenario_system(fmu(), &sc, Interface::ModelExchange).unwrap();
+    assert_eq!(sys.breakpoints(0.0, 1.0), vec![0.25, 0.5, 1.0]);
+    assert_eq!(sys.breakpoints(0.25, 0.9), vec![0.5]);
+    assert!(sys.breakpoints(1.0, 2.0).is_empty());
+}
