@@ -12,8 +12,12 @@
 
 #[path = "../examples/reproduce/calibrate.rs"]
 mod calibrate;
+#[path = "../examples/reproduce/contact.rs"]
+mod contact;
 #[path = "../examples/reproduce/diag.rs"]
 mod diag;
+#[path = "../examples/reproduce/figures.rs"]
+mod figures;
 #[path = "../examples/reproduce/sim.rs"]
 mod sim;
 
@@ -255,4 +259,46 @@ fn thresholds_tell_periodic_from_chaotic() {
     let many: Vec<[f64; NX]> = (0..40).map(|k| p(0.10 + 0.0007 * k as f64)).collect();
     assert_eq!(classify(&many, Some(10.0)).0, Regime::Chaotic);
     assert_eq!(classify(&many, Some(-1.0)).0, Regime::QuasiPeriodic);
+}
+
+/// The contact audit (docs/REPRODUCTION.md): cruising straight at 288 K the floor carries
+/// half the weight under each wheel; under the paper's soil forcing (Fig. 25) a wheel pulls
+/// on the floor with more than the robot's weight within the first 0.2 s (the bilateral
+/// contact of the model holds it down; a real robot would hop).
+#[test]
+fn the_floor_carries_the_cruising_robot_and_the_papers_forcing_lifts_it() {
+    let mut cruise = Scenario::load(&root().join("scenarios/fig11_calibrated.toml")).expect("load");
+    cruise.stop_time = 2.0;
+    cruise.window_end = 2.0;
+    let r = run_case(&cruise, false);
+    let robot = contact::robot_for(&cruise).unwrap();
+    let half = robot.m_t() * robot.params().g / 2.0;
+    for (t, f) in contact::forces(&robot, &r) {
+        // Symmetric all along; the radii settle from the static equilibrium to the one of
+        // the spinning wheels in about a second (the vertical ringing is m_t h'').
+        assert!(
+            (f.n_a - f.n_b).abs() < 1e-12 && f.f_lat.abs() < 1e-9,
+            "{t}: {f:?}"
+        );
+        if t > 1.5 {
+            assert!(
+                (f.n_a - half).abs() < 5e-4,
+                "{t}: {f:?}, half the weight {half}"
+            );
+        }
+    }
+    let mut forced = Scenario::load(&root().join("scenarios/fig25.toml")).expect("load");
+    forced.stop_time = 0.2;
+    forced.window_end = 0.2;
+    forced.transient = 0.0;
+    let r = run_case(&forced, false);
+    let robot = contact::robot_for(&forced).unwrap();
+    let a = contact::audit("fig25", &contact::forces(&robot, &r));
+    assert!(a.min_n < -2.0 * half, "smallest normal force {} N", a.min_n);
+    assert!(
+        a.first_lift.is_some_and(|t| t < 0.05) && a.lifted > 0.1,
+        "{:?} {}",
+        a.first_lift,
+        a.lifted
+    );
 }

@@ -12,8 +12,8 @@ use origami_robot::plot::{
 
 /// Figure groups: fig14 writes Figs. 14-18, fig19 Figs. 19-22, fig23 Figs. 23-24, regimes the
 /// FMU regime table at two tolerances.
-pub const NAMES: [&str; 9] = [
-    "fig11", "fig12", "fig13", "fig14", "fig19", "fig23", "fig25", "fig26", "regimes",
+pub const NAMES: [&str; 10] = [
+    "fig11", "fig12", "fig13", "fig14", "fig19", "fig23", "fig25", "fig26", "regimes", "contact",
 ];
 
 pub struct Ctx<'a> {
@@ -24,10 +24,10 @@ pub struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn load(&self, name: &str) -> Result<Scenario, String> {
+    pub fn load(&self, name: &str) -> Result<Scenario, String> {
         Scenario::load(&self.scenarios.join(format!("{name}.toml")))
     }
-    fn save(&self, name: &str, svg: &str) -> Result<String, String> {
+    pub fn save(&self, name: &str, svg: &str) -> Result<String, String> {
         let p = self.out.join(format!("{name}.svg"));
         svg::save(&p, svg)?;
         Ok(format!("figure: docs/figures/{name}.svg\n"))
@@ -71,6 +71,7 @@ pub fn run_figure(ctx: &Ctx, name: &str) -> Result<String, String> {
         "fig25" => sync_fig(ctx, "fig25"),
         "fig26" => sync_fig(ctx, "fig26"),
         "regimes" => regimes(ctx),
+        "contact" => crate::contact::run(ctx),
         _ => Err(format!("unknown figure {name}")),
     }
 }

@@ -11,6 +11,7 @@
 //! Options: `--fmu PATH` (default target/fmu/OrigamiRobot.fmu), `--out DIR` (default
 //! docs/figures).
 mod calibrate;
+mod contact;
 mod diag;
 mod figures;
 mod sim;

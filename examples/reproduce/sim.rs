@@ -29,6 +29,9 @@ pub struct Row {
     pub in_b: bool,
     pub t_a: f64,
     pub t_b: f64,
+    /// The soil forces applied [N].
+    pub f_a: f64,
+    pub f_b: f64,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -98,6 +101,8 @@ pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Res
         "y_contact_B",
         "T_A",
         "T_B",
+        "F_A",
+        "F_B",
     ];
     let out: Vec<Vec<f64>> = names.iter().map(|n| col(n)).collect::<Result<_, _>>()?;
     let patches = sc
@@ -124,6 +129,8 @@ pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Res
             in_b: on(out[9][k], out[10][k]),
             t_a: out[11][k],
             t_b: out[12][k],
+            f_a: out[13][k],
+            f_b: out[14][k],
         })
         .collect();
     Ok(Run {

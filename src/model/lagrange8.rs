@@ -2,6 +2,11 @@
 //! q = (x, y, Phi, theta, R_A, R_B, phi_A, phi_B) with the four constraints of Table 1
 //! (Eqs. 15, 16, 19, 21) enforced by Lagrange multipliers (Eq. 22), solved as a KKT system.
 //!
+//! The same bodies with a ninth coordinate, the height z of H above the floor, and the two
+//! contact heights as constraints instead of Eq. 19 (their difference is Eq. 19, their sum
+//! fixes z) give the contact forces as multipliers: the normal force at each wheel, the
+//! traction along the heading at each contact and the lateral force at H ([`ContactForces`]).
+//!
 //! Nothing here reuses the reduced equations of `robot.rs`: the kinetic energy is built from
 //! world-frame body positions and rotation matrices (yaw, then roll, then spin, Eq. 7), the
 //! velocities and all Lagrangian derivatives come from automatic differentiation, and the
@@ -55,6 +60,19 @@ pub struct Lagrange8Solution {
     pub velocity_residual: [Real; 4],
 }
 
+/// The forces the floor exerts on the robot (world frame) [N].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactForces {
+    /// Upward normal force at the contact of wheel A / B.
+    pub n_a: Real,
+    pub n_b: Real,
+    /// Force at H along the robot's left (the no-side-slip constraint, Eq. 21).
+    pub f_lat: Real,
+    /// Force along the heading at the contact of wheel A / B (rolling, Eqs. 15, 16).
+    pub traction_a: Real,
+    pub traction_b: Real,
+}
+
 /// The 8-coordinate, 4-multiplier reference model.
 pub struct Lagrange8<'a> {
     pub robot: &'a Robot,
@@ -68,16 +86,16 @@ impl<'a> Lagrange8<'a> {
     /// Kinetic energy from the bodies: chassis (mass m_G, principal moments J1..J3 in P),
     /// wheels (mass m_W at G_A, G_B, moments I1, I2, I1 in the wheel frames) and the wheels'
     /// internal radial motion mu(R) Rdot^2 / 2.
-    pub fn kinetic<S: Scalar>(&self, q: &[S; 8], qd: &[S; 8]) -> S {
+    pub fn kinetic<S: Scalar>(&self, q: &[S; 9], qd: &[S; 9]) -> S {
         let rb = self.robot;
         let p = rb.params();
         let d = p.chassis.d;
-        let e: Vec<Dual<S, Real>> = (0..8).map(|i| Dual::new(q[i], qd[i])).collect();
+        let e: Vec<Dual<S, Real>> = (0..9).map(|i| Dual::new(q[i], qd[i])).collect();
         let qp = mat_mul(&rot_z(e[2]), &roll_paper(e[3]));
         let qa = mat_mul(&qp, &rot_y(e[6]));
         let qb = mat_mul(&qp, &rot_y(e[7]));
         let rbar = (e[4] + e[5]) * 0.5;
-        let h = [e[0], e[1], Dual::from_re(S::zero())];
+        let h = [e[0], e[1], e[8]];
         let col = |m: &M3<Dual<S, Real>>, j: usize| [m[0][j], m[1][j], m[2][j]];
         let (ey, ez) = (col(&qp, 1), col(&qp, 2));
         let g: Vec<Dual<S, Real>> = (0..3).map(|k| h[k] + rbar * ez[k]).collect();
@@ -109,14 +127,14 @@ impl<'a> Lagrange8<'a> {
 
     /// Potential energy: gravity of the three bodies from their world heights, plus the
     /// actuators of both wheels (Eq. 26).
-    pub fn potential<S: Scalar>(&self, q: &[S; 8], t_a: Real, t_b: Real) -> S {
+    pub fn potential<S: Scalar>(&self, q: &[S; 9], t_a: Real, t_b: Real) -> S {
         let rb = self.robot;
         let p = rb.params();
         let (s, c) = q[3].sin_cos();
         let rbar = (q[4] + q[5]) * 0.5;
-        // Heights: G = R e_z2 (e_z2 has vertical component cos(theta)); the axle
-        // e_y2 has vertical component -sin(theta).
-        let zg = rbar * c;
+        // Heights: G = H + R e_z2 (e_z2 has vertical component cos(theta), H is at z); the
+        // axle e_y2 has vertical component -sin(theta).
+        let zg = q[8] + rbar * c;
         let za = zg - s * p.chassis.d;
         let zb = zg + s * p.chassis.d;
         let wa = rb.wheel().shape(q[4], S::from(t_a));
@@ -128,24 +146,42 @@ impl<'a> Lagrange8<'a> {
             + wb.e_bias
     }
 
-    /// Constraint rows of Table 1 (A(q) qdot = 0).
-    pub fn constraints<S: Scalar>(&self, q: &[S; 8]) -> [[S; 8]; 4] {
+    /// Constraint rows (A(q) qdot = 0) on the nine coordinates: Table 1's Eqs. 15, 16, 19, 21
+    /// and z fixed (`contact == false`), or Eqs. 15, 16, the heights of contacts A and B, and
+    /// Eq. 21 (`contact == true`). The contact heights are z - D cos(theta) - d sin(theta) and
+    /// z + D cos(theta) + d sin(theta); half their difference is Eq. 19.
+    pub fn constraints<S: Scalar>(&self, q: &[S; 9], contact: bool) -> [[S; 9]; 5] {
         let d = self.robot.params().chassis.d;
         let (sp, cp) = q[2].sin_cos();
         let (st, ct) = q[3].sin_cos();
         let big_d = (q[4] - q[5]) * 0.5;
         let lever = ct * d - big_d * st;
-        let o = S::zero();
-        [
-            [cp, sp, -lever, o, o, o, -q[4], o],
-            [cp, sp, lever, o, o, o, o, -q[5]],
-            [o, o, o, lever, ct * 0.5, -(ct * 0.5), o, o],
-            [sp, -cp, o, o, o, o, o, o],
-        ]
+        let (o, l) = (S::zero(), S::one());
+        let half = ct * 0.5;
+        let rolling_a = [cp, sp, -lever, o, o, o, -q[4], o, o];
+        let rolling_b = [cp, sp, lever, o, o, o, o, -q[5], o];
+        let lateral = [sp, -cp, o, o, o, o, o, o, o];
+        if contact {
+            [
+                rolling_a,
+                rolling_b,
+                [o, o, o, -lever, -half, half, o, o, l],
+                [o, o, o, lever, half, -half, o, o, l],
+                lateral,
+            ]
+        } else {
+            [
+                rolling_a,
+                rolling_b,
+                [o, o, o, lever, half, -half, o, o, o],
+                lateral,
+                [o, o, o, o, o, o, o, o, l],
+            ]
+        }
     }
 
     /// Map a production state to (q, qdot), with the wheel angles phi_A, phi_B given.
-    pub fn coordinates(&self, x: &StateVec<Real>, phi: [Real; 2]) -> ([Real; 8], [Real; 8]) {
+    pub fn coordinates(&self, x: &StateVec<Real>, phi: [Real; 2]) -> ([Real; 9], [Real; 9]) {
         let d = self.robot.params().chassis.d;
         let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
         let rg = roll_geometry(r_a, r_b, d);
@@ -161,6 +197,7 @@ impl<'a> Lagrange8<'a> {
             r_b,
             phi[0],
             phi[1],
+            0.0,
         ];
         let qd = [
             v * cp,
@@ -171,40 +208,43 @@ impl<'a> Lagrange8<'a> {
             rbd,
             (v - rg.w * om) / r_a,
             (v + rg.w * om) / r_b,
+            0.0,
         ];
         (q, qd)
     }
 
-    /// Solve the KKT system M qdd - A' lambda = Q - c - dV/dq, A qdd = -Adot qdot, with the
-    /// torques given (in speed mode pass the servo's torques).
-    pub fn solve(
+    /// Solve the KKT system M qdd - A' lambda = Q - c - dV/dq, A qdd = -Adot qdot on the
+    /// nine coordinates with the constraints of [`Lagrange8::constraints`], the torques given
+    /// (in speed mode pass the servo's torques). Returns (qdd, lambda, A qdot).
+    fn kkt(
         &self,
-        q: &[Real; 8],
-        qd: &[Real; 8],
+        q: &[Real; 9],
+        qd: &[Real; 9],
         u: &Inputs<Real>,
         tau: [Real; 2],
-    ) -> Lagrange8Solution {
+        contact: bool,
+    ) -> ([Real; 9], [Real; 5], [Real; 5]) {
         let p = self.robot.params();
-        let z: SVector<Real, 16> = SVector::from_fn(|i, _| if i < 8 { q[i] } else { qd[i - 8] });
+        let z: SVector<Real, 18> = SVector::from_fn(|i, _| if i < 9 { q[i] } else { qd[i - 9] });
         let (_, grad, hess) = hessian(
             |z| {
-                let qq: [_; 8] = std::array::from_fn(|i| z[i]);
-                let qqd: [_; 8] = std::array::from_fn(|i| z[i + 8]);
+                let qq: [_; 9] = std::array::from_fn(|i| z[i]);
+                let qqd: [_; 9] = std::array::from_fn(|i| z[i + 9]);
                 self.kinetic(&qq, &qqd)
             },
             z,
         );
-        let qv: SVector<Real, 8> = SVector::from_fn(|i, _| q[i]);
+        let qv: SVector<Real, 9> = SVector::from_fn(|i, _| q[i]);
         let (_, dv) = gradient(
             |qq| {
-                let a: [_; 8] = std::array::from_fn(|i| qq[i]);
+                let a: [_; 9] = std::array::from_fn(|i| qq[i]);
                 self.potential(&a, u.t_a, u.t_b)
             },
             qv,
         );
         // Adot qdot by a directional derivative of A along qdot.
-        let qe: [Dual<Real, Real>; 8] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
-        let ae = self.constraints(&qe);
+        let qe: [Dual<Real, Real>; 9] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
+        let ae = self.constraints(&qe, contact);
         let forces = [
             0.0,
             0.0,
@@ -214,34 +254,77 @@ impl<'a> Lagrange8<'a> {
             u.f_b - p.xi * qd[5],
             tau[0] - p.xi_w * qd[6],
             tau[1] - p.xi_w * qd[7],
+            0.0,
         ];
-        let mut k = DMatrix::<Real>::zeros(12, 12);
-        let mut rhs = DVector::<Real>::zeros(12);
-        for i in 0..8 {
+        let mut k = DMatrix::<Real>::zeros(14, 14);
+        let mut rhs = DVector::<Real>::zeros(14);
+        for i in 0..9 {
             let mut ci = -grad[i];
-            for j in 0..8 {
-                k[(i, j)] = hess[(8 + i, 8 + j)];
-                ci += hess[(8 + i, j)] * qd[j];
+            for j in 0..9 {
+                k[(i, j)] = hess[(9 + i, 9 + j)];
+                ci += hess[(9 + i, j)] * qd[j];
             }
             rhs[i] = forces[i] - ci - dv[i];
         }
-        let mut residual = [0.0; 4];
-        for r in 0..4 {
+        let mut residual = [0.0; 5];
+        for r in 0..5 {
             let mut adot_qd = 0.0;
-            for j in 0..8 {
-                k[(8 + r, j)] = ae[r][j].re;
-                k[(j, 8 + r)] = -ae[r][j].re;
+            for j in 0..9 {
+                k[(9 + r, j)] = ae[r][j].re;
+                k[(j, 9 + r)] = -ae[r][j].re;
                 adot_qd += ae[r][j].eps * qd[j];
                 residual[r] += ae[r][j].re * qd[j];
             }
-            rhs[8 + r] = -adot_qd;
+            rhs[9 + r] = -adot_qd;
         }
         let sol = k.lu().solve(&rhs).expect("KKT matrix is singular");
+        (
+            std::array::from_fn(|i| sol[i]),
+            std::array::from_fn(|i| sol[9 + i]),
+            residual,
+        )
+    }
+
+    /// The 8-coordinate KKT solution of Table 1 (z = 0 held by a fifth row).
+    pub fn solve(
+        &self,
+        q: &[Real; 9],
+        qd: &[Real; 9],
+        u: &Inputs<Real>,
+        tau: [Real; 2],
+    ) -> Lagrange8Solution {
+        let (qdd, lambda, residual) = self.kkt(q, qd, u, tau, false);
         Lagrange8Solution {
-            qdd: std::array::from_fn(|i| sol[i]),
-            lambda: std::array::from_fn(|i| sol[8 + i]),
-            velocity_residual: residual,
+            qdd: std::array::from_fn(|i| qdd[i]),
+            lambda: std::array::from_fn(|i| lambda[i]),
+            velocity_residual: std::array::from_fn(|i| residual[i]),
         }
+    }
+
+    /// The contact forces at a production state (torques as in [`Lagrange8::solve`]), with
+    /// the nine accelerations of the contact formulation.
+    pub fn contact_forces(
+        &self,
+        x: &StateVec<Real>,
+        u: &Inputs<Real>,
+        tau: [Real; 2],
+    ) -> (ContactForces, [Real; 9]) {
+        let (q, qd) = self.coordinates(x, [0.3, -1.1]);
+        let (qdd, l, _) = self.kkt(&q, &qd, u, tau, true);
+        // The multiplier of a row is the force along the row's direction: the contact heights'
+        // rows have unit z, so theirs are the upward normal forces; the rolling rows are the
+        // contact points' velocities along the heading (cos Phi, sin Phi); Eq. 21's row is
+        // the velocity along (sin Phi, -cos Phi), minus the robot's left.
+        (
+            ContactForces {
+                n_a: l[2],
+                n_b: l[3],
+                f_lat: -l[4],
+                traction_a: l[0],
+                traction_b: l[1],
+            },
+            qdd,
+        )
     }
 
     /// Production-state accelerations (v_dot, Phi_dot_dot, R_A_dd, R_B_dd) from the KKT solve.

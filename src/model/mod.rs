@@ -15,7 +15,7 @@ mod wheel;
 
 pub use self::error::ModelError;
 pub use self::kinematics::{roll_geometry, RollGeometry};
-pub use self::lagrange8::{Lagrange8, Lagrange8Solution};
+pub use self::lagrange8::{ContactForces, Lagrange8, Lagrange8Solution};
 
 pub use self::energy::{Outputs, PotentialParts, PowerBalance};
 pub use self::math::{Real, Scalar};
