@@ -62,6 +62,15 @@ fn main() {
     let t_kkt = time(2_000, || {
         black_box(kkt.reduced_accelerations(&x, &u, [0.0141, 0.0141]));
     });
+    let mut xdot = [0.0; NX];
+    let dv = robot.derivatives(&x, &u, &mut xdot).unwrap();
+    let tau = [dv.tau_a, dv.tau_b];
+    let t_contact_kkt = time(2_000, || {
+        black_box(kkt.contact_forces(black_box(&x), &u, tau));
+    });
+    let t_contact = time(20_000, || {
+        black_box(kkt.contact_forces_along(black_box(&x), &xdot, &u, tau));
+    });
     // A whole run: 1 s of the Fig. 11 operating point with soil forcing, rtol 1e-8.
     let x0 = {
         let mut s = robot.default_state().unwrap();
@@ -97,6 +106,16 @@ fn main() {
         "KKT reference (8 coords, AD Hessian): {:8.1} ns        ({:.0}x)",
         t_kkt * 1e9,
         t_kkt / t_f
+    );
+    println!(
+        "contact forces, KKT with contact rows (9 coords): {:8.1} ns ({:.0}x)",
+        t_contact_kkt * 1e9,
+        t_contact_kkt / t_f
+    );
+    println!(
+        "contact forces, Lagrange residuals along the motion: {:8.1} ns ({:.0}x)",
+        t_contact * 1e9,
+        t_contact / t_f
     );
     println!(
         "fmi2SetContinuousStates + fmi2GetDerivatives (C ABI, in process): {:8.1} ns ({:.2}x)",

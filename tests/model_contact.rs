@@ -209,3 +209,35 @@ fn mirrored_states_mirror_the_contact_forces() {
         assert!(close(a.f_lat, -b.f_lat), "{} {}", a.f_lat, b.f_lat);
     }
 }
+
+/// The contact forces from the residuals of Lagrange's equations along the production
+/// motion (no KKT solve) equal the KKT multipliers.
+#[test]
+fn lagrange_residuals_along_the_motion_equal_the_kkt_multipliers() {
+    for (mode, seed) in [(DriveMode::Torque, 3u64), (DriveMode::Speed, 4u64)] {
+        let rb = robot(mode);
+        let kkt = Lagrange8::new(&rb);
+        let mut rng = Rng(seed);
+        for _ in 0..100 {
+            let x = random_state(&rb, &mut rng);
+            let u = random_inputs(&mut rng);
+            let mut dx = [0.0; NX];
+            let d = rb.derivatives(&x, &u, &mut dx).unwrap();
+            let tau = [d.tau_a, d.tau_b];
+            let (a, _) = kkt.contact_forces(&x, &u, tau);
+            let b = kkt.contact_forces_along(&x, &dx, &u, tau);
+            for (p, q, what) in [
+                (a.n_a, b.n_a, "N_A"),
+                (a.n_b, b.n_b, "N_B"),
+                (a.f_lat, b.f_lat, "F_lat"),
+                (a.traction_a, b.traction_a, "traction A"),
+                (a.traction_b, b.traction_b, "traction B"),
+            ] {
+                assert!(
+                    (p - q).abs() < 1e-8 * (1.0 + p.abs()),
+                    "{mode:?} {what}: KKT {p} vs {q}"
+                );
+            }
+        }
+    }
+}

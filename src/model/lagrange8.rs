@@ -181,13 +181,14 @@ impl<'a> Lagrange8<'a> {
     }
 
     /// Map a production state to (q, qdot), with the wheel angles phi_A, phi_B given.
-    pub fn coordinates(&self, x: &StateVec<Real>, phi: [Real; 2]) -> ([Real; 9], [Real; 9]) {
+    pub fn coordinates<S: Scalar>(&self, x: &StateVec<S>, phi: [Real; 2]) -> ([S; 9], [S; 9]) {
         let d = self.robot.params().chassis.d;
         let (r_a, r_b) = (x[idx::R_A], x[idx::R_B]);
         let rg = roll_geometry(r_a, r_b, d);
         let (v, om) = (x[idx::V], x[idx::PHI_DOT]);
         let (ra, rbd) = (x[idx::R_A_DOT], x[idx::R_B_DOT]);
         let (sp, cp) = x[idx::PHI].sin_cos();
+        let o = S::zero();
         let q = [
             x[idx::X],
             x[idx::Y],
@@ -195,9 +196,9 @@ impl<'a> Lagrange8<'a> {
             rg.theta,
             r_a,
             r_b,
-            phi[0],
-            phi[1],
-            0.0,
+            S::from(phi[0]),
+            S::from(phi[1]),
+            o,
         ];
         let qd = [
             v * cp,
@@ -208,9 +209,65 @@ impl<'a> Lagrange8<'a> {
             rbd,
             (v - rg.w * om) / r_a,
             (v + rg.w * om) / r_b,
-            0.0,
+            o,
         ];
         (q, qd)
+    }
+
+    /// The contact forces along the production motion without a KKT solve: the constraint
+    /// forces are the residuals of Lagrange's equations of the nine coordinates,
+    /// E_j = d/dt dT/dqdot_j - dT/dq_j + dV/dq_j - Q_j = (A' lambda)_j, evaluated on the
+    /// motion the reduced equations give (`xdot`, the production derivatives) with nested
+    /// dual numbers: time derivatives from a dual along xdot, the partials from a second.
+    /// z gives N_A + N_B, theta gives lever (N_B - N_A), x and y the traction sum and the
+    /// lateral force, phi_A and phi_B each wheel's traction.
+    pub fn contact_forces_along(
+        &self,
+        x: &StateVec<Real>,
+        xdot: &StateVec<Real>,
+        u: &Inputs<Real>,
+        tau: [Real; 2],
+    ) -> ContactForces {
+        type D = Dual<Real, Real>;
+        type DD = Dual<D, Real>;
+        let p = self.robot.params();
+        let xt: StateVec<D> = std::array::from_fn(|i| Dual::new(x[i], xdot[i]));
+        // q(t) and qdot(t): their dual parts are qdot and qddot.
+        let (qt, qdt) = self.coordinates(&xt, [0.3, -1.1]);
+        // d/dt dT/dqdot_j along the motion.
+        let momentum_rate = |j: usize| -> Real {
+            let q2: [DD; 9] = std::array::from_fn(|i| Dual::from_re(qt[i]));
+            let qd2: [DD; 9] = std::array::from_fn(|i| {
+                Dual::new(qdt[i], D::from_re(if i == j { 1.0 } else { 0.0 }))
+            });
+            self.kinetic(&q2, &qd2).eps.eps
+        };
+        let q: [Real; 9] = std::array::from_fn(|i| qt[i].re);
+        let qd: [Real; 9] = std::array::from_fn(|i| qdt[i].re);
+        // dT/dq_j + ... and dV/dq_j by one dual seed each.
+        let partial = |j: usize| -> Real {
+            let qs: [D; 9] =
+                std::array::from_fn(|i| Dual::new(q[i], if i == j { 1.0 } else { 0.0 }));
+            let qds: [D; 9] = std::array::from_fn(|i| Dual::from_re(qd[i]));
+            let dt = self.kinetic(&qs, &qds).eps;
+            let dv = self.potential(&qs, u.t_a, u.t_b).eps;
+            dv - dt
+        };
+        let e = |j: usize| momentum_rate(j) + partial(j);
+        let (sp, cp) = q[2].sin_cos();
+        let rg = roll_geometry(q[4], q[5], p.chassis.d);
+        let lever = rg.cos_theta * p.chassis.d - (q[4] - q[5]) * 0.5 * rg.sin_theta;
+        let (ex, ey, ez, eth) = (e(0), e(1), e(8), e(3));
+        let sum = ez;
+        let diff = eth / lever;
+        ContactForces {
+            n_a: 0.5 * (sum - diff),
+            n_b: 0.5 * (sum + diff),
+            f_lat: cp * ey - sp * ex,
+            // (A' lambda)_phi_i = -R_i traction_i = E_phi_i, with Q_phi_i = tau_i - xi_w phidot_i.
+            traction_a: -(e(6) - (tau[0] - p.xi_w * qd[6])) / q[4],
+            traction_b: -(e(7) - (tau[1] - p.xi_w * qd[7])) / q[5],
+        }
     }
 
     /// Solve the KKT system M qdd - A' lambda = Q - c - dV/dq, A qdd = -Adot qdot on the
