@@ -126,6 +126,14 @@ impl<'a> MeSim<'a> {
                 n += nx;
             }
         }
+        for i in sys.fmus().filter(|i| i.md.n_event_indicators > 0) {
+            // Said once per run, never silently: state events are not located.
+            eprintln!(
+                "warning: {} has {} event indicators; this master does not locate state events \
+                 (only time events and the events the FMU asks for after a step)",
+                i.name, i.md.n_event_indicators
+            );
+        }
         let breakpoints = sys.breakpoints(t0, stop);
         let mut sim = MeSim {
             sys,
