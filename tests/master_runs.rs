@@ -379,3 +379,117 @@ fn signal_breakpoints_are_the_corners_ahead() {
     assert_eq!(sys.breakpoints(0.25, 0.9), vec![0.5]);
     assert!(sys.breakpoints(1.0, 2.0).is_empty());
 }
+
+/// The spectrum of a stable steady state is the real parts of the Jacobian's eigenvalues:
+/// the robot cruising straight at 2 m/s, 288 K, no soil force. And the exponents sum to the
+/// mean trace of the Jacobian (Liouville).
+#[test]
+fn the_spectrum_of_steady_cruising_is_the_real_parts_of_the_eigenvalues() {
+    use master::lyapunov::{spectrum, ROBOT_DYNAMIC_STATES};
+    let sc = scenario(
+        "stop_time = 13.0\noutput_interval = 0.5\nrtol = 1e-10\natol = 1e-12\n[inputs]\nv_ref = 2.0\n\
+         [analysis]\ntransient = 5.0\nsection_period = 0.1\n",
+    );
+    let s = spectrum(fmu(), &sc, &ROBOT_DYNAMIC_STATES).unwrap();
+    // The steady state, and the model's exact Jacobian of the dynamic states there.
+    let r = run(&sc, Interface::ModelExchange);
+    let last = r.trajectory.rows.last().unwrap();
+    let col = |n: &str| last[r.trajectory.index(n).unwrap()];
+    let states = [
+        "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+    ];
+    let x: Vec<f64> = states.iter().map(|n| col(n)).collect();
+    let robot = origami_robot::model::Robot::new(origami_robot::model::RobotParams {
+        drive_mode: origami_robot::model::DriveMode::Speed,
+        ..Default::default()
+    })
+    .unwrap();
+    let u = origami_robot::model::Inputs {
+        v_ref: 2.0,
+        ..Default::default()
+    };
+    let dynamic = [3usize, 4, 5, 6, 7, 8];
+    let j = nalgebra::DMatrix::from_fn(6, 6, |i, k| {
+        let mut seed = [0.0; 9];
+        seed[dynamic[k]] = 1.0;
+        let p = origami_robot::robot_fmu::eval_dual(&robot, &x, &u, &seed, &[0.0; 7]);
+        p.dx[dynamic[i]].eps
+    });
+    let mut re: Vec<f64> = j.complex_eigenvalues().iter().map(|c| c.re).collect();
+    re.sort_by(|a, b| b.total_cmp(a));
+    // The growth over the second half of the window (the first half aligns the vectors).
+    let (e, trace) = s.between(9.0, 13.0).unwrap();
+    eprintln!(
+        "spectrum {e:?} (whole window {:?})\neigenvalues' real parts {re:?}\ntrace {trace}",
+        s.exponents
+    );
+    // Real eigenvalues one by one; each complex pair by its sum (within a finite window the
+    // two exponents of a rotating pair trade growth).
+    assert!(
+        (e[0] - re[0]).abs() < 1e-3 && (e[5] - re[5]).abs() < 1e-3,
+        "{e:?} vs {re:?}"
+    );
+    for p in [1, 3] {
+        assert!((re[p] - re[p + 1]).abs() < 1e-9, "a complex pair: {re:?}");
+        let (a, b) = (e[p] + e[p + 1], re[p] + re[p + 1]);
+        assert!((a - b).abs() < 1e-3, "pair {p}: {a} vs {b}");
+    }
+    let sum: f64 = s.exponents.iter().sum();
+    assert!(
+        (sum - s.trace_mean).abs() < 1e-6 * (1.0 + sum.abs()),
+        "sum {sum} vs mean trace {}",
+        s.trace_mean
+    );
+    assert!(
+        (trace - j.trace()).abs() < 1e-3 * j.trace().abs(),
+        "{trace} {}",
+        j.trace()
+    );
+}
+
+/// Under the paper's forcing on the chaotic calibrated setting (m_G = 0.1 kg, delta2 = 0.5 N,
+/// the realisation of scenarios/calibration.toml): the largest exponent of the spectrum
+/// agrees with the two-trajectory estimate of the scenario runs within its scatter (a few
+/// 1/s), and the spectrum sums to the mean trace.
+#[test]
+fn the_largest_exponent_agrees_with_the_twin_estimate() {
+    use master::lyapunov::{spectrum, ROBOT_DYNAMIC_STATES};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let sc = Scenario::load(&root.join("scenarios/calibration.toml")).unwrap();
+    let s = spectrum(fmu(), &sc, &ROBOT_DYNAMIC_STATES).unwrap();
+    let twin = master::run(
+        fmu(),
+        &sc,
+        RunOptions {
+            lyapunov: true,
+            ..RunOptions::default()
+        },
+    );
+    let l = twin.lyapunov.expect("a twin estimate");
+    // The scatter of the twin estimate: the spread of its per-period growth rates over the
+    // window's two halves.
+    let half = twin.lyap_log.len() / 2;
+    let rate = |v: &[(f64, f64)]| {
+        v.iter().map(|p| p.1).sum::<f64>() / (v.len() as f64 * sc.section_period)
+    };
+    let (l1, l2) = (rate(&twin.lyap_log[..half]), rate(&twin.lyap_log[half..]));
+    eprintln!(
+        "spectrum {:?} (trace {}), twin {l} (halves {l1}, {l2})",
+        s.exponents, s.trace_mean
+    );
+    assert!(l > 10.0, "the realisation is chaotic: {l}");
+    let scatter = (l1 - l2).abs().max(2.0);
+    assert!(
+        (s.exponents[0] - l).abs() < 2.0 * scatter,
+        "spectrum {} vs twin {l} +- {scatter}",
+        s.exponents[0]
+    );
+    let sum: f64 = s.exponents.iter().sum();
+    assert!(
+        (sum - s.trace_mean).abs() < 1e-6 * (1.0 + sum.abs()),
+        "sum {sum} vs mean trace {}",
+        s.trace_mean
+    );
+    assert!(s.exponents.windows(2).all(|w| w[0] >= w[1]));
+    assert!(sum < 0.0, "the forced robot is dissipative: {sum}");
+}

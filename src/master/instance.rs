@@ -499,6 +499,29 @@ impl<'a> Instance<'a> {
         Ok(())
     }
 
+    /// fmi2GetDirectionalDerivative: the change of `unknown` for a change `dv_known` of `known`.
+    pub fn get_directional_derivative(
+        &self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), CallError> {
+        assert_eq!(known.len(), dv_known.len());
+        assert_eq!(unknown.len(), dv_unknown.len());
+        call!(
+            self,
+            get_directional_derivative,
+            "fmi2GetDirectionalDerivative",
+            unknown.as_ptr(),
+            unknown.len(),
+            known.as_ptr(),
+            known.len(),
+            dv_known.as_ptr(),
+            dv_unknown.as_mut_ptr()
+        )
+    }
+
     /// Whether the binary takes input derivatives (fmi2SetRealInputDerivatives).
     pub fn can_interpolate_inputs(&self) -> bool {
         self.api.set_real_input_derivatives.is_some()

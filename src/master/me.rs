@@ -13,7 +13,7 @@ use super::system::{Failure, Node, System};
 use crate::integrate::{self, Dopri5, EvalError, Options, Stats};
 
 /// FMU node and its slice of the state vector.
-type Slices = Vec<(usize, Range<usize>)>;
+pub(super) type Slices = Vec<(usize, Range<usize>)>;
 
 struct Eval<'x, 'a> {
     sys: &'x mut System<'a>,
@@ -29,7 +29,7 @@ fn eval_error(f: Failure) -> EvalError {
 }
 
 /// One evaluation of the whole system at (t, x).
-fn evaluate(
+pub(super) fn evaluate(
     sys: &mut System,
     slices: &Slices,
     t: f64,

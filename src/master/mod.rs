@@ -10,6 +10,7 @@ mod cs;
 mod description;
 mod instance;
 mod loader;
+pub mod lyapunov;
 mod me;
 mod record;
 pub mod run;

@@ -250,7 +250,11 @@ pub fn default_communication_step(sc: &Scenario) -> f64 {
 /// The scenario with its asymmetry turned into a start value of R_A: the radius the FMU
 /// initializes to (a first instance, initialized and freed) plus the asymmetry. The same
 /// for both interfaces (R_A is a state with initial="exact").
-fn with_asymmetry(fmu: &Fmu, sc: &Scenario, interface: Interface) -> Result<Scenario, String> {
+pub(super) fn with_asymmetry(
+    fmu: &Fmu,
+    sc: &Scenario,
+    interface: Interface,
+) -> Result<Scenario, String> {
     let mut sys = scenario_system(fmu, sc, interface)?;
     initialize(&mut sys, 0.0, sc.stop_time, None)?;
     let r0 = sys.value(0.0, &format!("{COMPONENT}.R_A"))?;
