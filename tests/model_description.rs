@@ -87,31 +87,50 @@ fn regex_like_uuid(s: &str) -> bool {
             .all(|p| p.chars().all(|c| c.is_ascii_hexdigit()))
 }
 
-/// Value of attribute `key` inside the element text `el`.
-fn attr<'a>(el: &'a str, key: &str) -> Option<&'a str> {
-    let pat = format!(" {key}=\"");
-    let start = el.find(&pat)? + pat.len();
-    Some(&el[start..start + el[start..].find('"')?])
+/// The ScalarVariable elements in order, with their type element.
+fn scalar_variables<'a, 'i>(
+    doc: &'a roxmltree::Document<'i>,
+) -> Vec<(roxmltree::Node<'a, 'i>, roxmltree::Node<'a, 'i>)> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("ScalarVariable"))
+        .map(|sv| {
+            (
+                sv,
+                sv.children()
+                    .find(|c| c.is_element())
+                    .expect("a type element"),
+            )
+        })
+        .collect()
 }
 
-/// The ScalarVariable elements in order.
-fn scalar_variables(xml: &str) -> Vec<&str> {
-    xml.split("<ScalarVariable")
-        .skip(1)
-        .map(|s| &s[..s.find("</ScalarVariable>").unwrap()])
+/// The `<Unknown>`s of a `<ModelStructure>` section.
+fn unknowns<'a, 'i>(
+    doc: &'a roxmltree::Document<'i>,
+    section: &str,
+) -> Vec<roxmltree::Node<'a, 'i>> {
+    doc.descendants()
+        .filter(|n| {
+            n.has_tag_name(section) && n.parent().is_some_and(|p| p.has_tag_name("ModelStructure"))
+        })
+        .flat_map(|s| s.children().filter(|c| c.has_tag_name("Unknown")))
         .collect()
 }
 
 #[test]
 fn starts_come_from_the_model_defaults() {
     let xml = generated();
+    let doc = roxmltree::Document::parse(&xml).expect("well-formed XML");
     let d = Defaults::<RobotFmu>::new().unwrap();
-    let svs = scalar_variables(&xml);
+    let svs = scalar_variables(&doc);
     assert_eq!(svs.len(), VARIABLES.len());
-    for (vr, (v, el)) in VARIABLES.iter().zip(&svs).enumerate() {
-        assert_eq!(attr(el, "name"), Some(v.name));
-        assert_eq!(attr(el, "valueReference"), Some(vr.to_string().as_str()));
-        let start = attr(el, "start");
+    for (vr, (v, (sv, ty))) in VARIABLES.iter().zip(&svs).enumerate() {
+        assert_eq!(sv.attribute("name"), Some(v.name));
+        assert_eq!(
+            sv.attribute("valueReference"),
+            Some(vr.to_string().as_str())
+        );
+        let start = ty.attribute("start");
         assert_eq!(start.map(str::to_owned), d.start_value(v), "{}", v.name);
         if let Some(s) = start {
             if let Access::State(i) = v.access {
@@ -127,7 +146,7 @@ fn starts_come_from_the_model_defaults() {
             }
         }
         assert!(
-            attr(el, "description").is_some_and(|s| !s.is_empty()),
+            sv.attribute("description").is_some_and(|s| !s.is_empty()),
             "{}",
             v.name
         );
@@ -144,65 +163,59 @@ fn starts_come_from_the_model_defaults() {
 #[test]
 fn model_structure_is_consistent() {
     let xml = generated();
-    let ms = &xml[xml.find("<ModelStructure>").unwrap()..];
-    let section = |tag: &str| {
-        let a = ms.find(&format!("<{tag}>")).unwrap();
-        let b = ms.find(&format!("</{tag}>")).unwrap();
-        ms[a..b].matches("<Unknown").count()
-    };
+    let doc = roxmltree::Document::parse(&xml).expect("well-formed XML");
     let n_outputs = VARIABLES
         .iter()
         .filter(|v| matches!(v.access, Access::State(_) | Access::Output { .. }))
         .count();
-    assert_eq!(section("Outputs"), n_outputs);
-    assert_eq!(section("Derivatives"), NX);
+    let (outputs, derivatives) = (unknowns(&doc, "Outputs"), unknowns(&doc, "Derivatives"));
+    assert_eq!(outputs.len(), n_outputs);
+    assert_eq!(derivatives.len(), NX);
     // Derivative indices point at the states, in state order.
-    let svs = scalar_variables(&xml);
-    for el in &svs {
-        if let Some(d) = attr(el, "derivative") {
-            let target = svs[d.parse::<usize>().unwrap() - 1];
-            let name = attr(el, "name").unwrap();
-            assert_eq!(format!("der({})", attr(target, "name").unwrap()), name);
+    let svs = scalar_variables(&doc);
+    for (sv, ty) in &svs {
+        if let Some(d) = ty.attribute("derivative") {
+            let target = svs[d.parse::<usize>().unwrap() - 1].0;
+            let name = sv.attribute("name").unwrap();
+            assert_eq!(format!("der({})", target.attribute("name").unwrap()), name);
         }
     }
     // Single spaces, no empty kinds, as many kinds as dependencies.
-    for line in ms.lines().filter(|l| l.contains("dependencies=")) {
-        let deps = attr(line, "dependencies").unwrap();
+    let all: Vec<_> = outputs.iter().chain(&derivatives).collect();
+    for u in all.iter().filter(|u| u.has_attribute("dependencies")) {
+        let deps = u.attribute("dependencies").unwrap();
         assert!(
             !deps.contains("  ") && !deps.starts_with(' ') && !deps.ends_with(' '),
-            "{line}"
+            "{deps:?}"
         );
-        let kinds = attr(line, "dependenciesKind").unwrap_or("");
-        assert_eq!(deps.split(' ').count(), kinds.split(' ').count(), "{line}");
+        let kinds = u.attribute("dependenciesKind").unwrap_or("");
+        assert_eq!(
+            deps.split(' ').count(),
+            kinds.split(' ').count(),
+            "{deps:?}"
+        );
     }
-    // der(x) = v cos(Phi): depends on Phi and v only.
-    let der_x = ms
-        .lines()
-        .find(|l| {
-            attr(l, "index")
-                == Some(
-                    &(VARIABLES.iter().position(|v| v.name == "der(x)").unwrap() + 1).to_string(),
-                )
-        })
-        .unwrap();
     let idx_of = |n: &str| (VARIABLES.iter().position(|v| v.name == n).unwrap() + 1).to_string();
-    assert_eq!(
-        attr(der_x, "dependencies").unwrap(),
-        format!("{} {}", idx_of("Phi"), idx_of("v"))
-    );
+    let deps_of = |n: &str| -> Vec<String> {
+        let i = idx_of(n);
+        let u = derivatives
+            .iter()
+            .find(|u| u.attribute("index") == Some(i.as_str()))
+            .unwrap_or_else(|| panic!("{n} is not listed under Derivatives"));
+        u.attribute("dependencies")
+            .unwrap()
+            .split(' ')
+            .map(String::from)
+            .collect()
+    };
+    // der(x) = v cos(Phi): depends on Phi and v only.
+    assert_eq!(deps_of("der(x)"), vec![idx_of("Phi"), idx_of("v")]);
     // der(v) depends on the torques (torque mode) and on v_ref (speed mode).
-    let der_v = ms
-        .lines()
-        .find(|l| attr(l, "index") == Some(&idx_of("der(v)")))
-        .unwrap();
-    let deps: Vec<&str> = attr(der_v, "dependencies").unwrap().split(' ').collect();
+    let deps = deps_of("der(v)");
     for n in ["tau_A", "tau_B", "v_ref", "R_A", "v"] {
-        assert!(
-            deps.contains(&idx_of(n).as_str()),
-            "der(v) must depend on {n}"
-        );
+        assert!(deps.contains(&idx_of(n)), "der(v) must depend on {n}");
     }
-    assert!(!deps.contains(&idx_of("x").as_str()));
+    assert!(!deps.contains(&idx_of("x")));
 }
 
 #[test]
