@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{6e21a25c-ee80-cf37-409c-857f11ba5221}"
+  guid="{acd6b13c-e82b-0656-705c-4c8de421b426}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -1015,6 +1015,46 @@
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable
+      name="N_A"
+      valueReference="91"
+      description="Normal force of the floor on wheel A, upward (negative: the bilateral contact pulls; a real wheel would lift off)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable
+      name="N_B"
+      valueReference="92"
+      description="Normal force of the floor on wheel B, upward (negative: the bilateral contact pulls; a real wheel would lift off)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable
+      name="F_lat"
+      valueReference="93"
+      description="Lateral force of the floor at H, towards the robot&apos;s left (the no-side-slip constraint)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable
+      name="contact_ok"
+      valueReference="94"
+      description="1 while the floor pushes on both wheels (N_A, N_B &gt;= 0), 0 while the bilateral contact holds a wheel down (the real robot would hop)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1057,6 +1097,10 @@
       <Unknown index="53" dependencies="3 4 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="54" dependencies="5 6 15 16" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="55" dependencies="11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="17" dependencies="10 13" dependenciesKind="dependent dependent"/>
@@ -1114,6 +1158,10 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

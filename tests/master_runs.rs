@@ -493,3 +493,147 @@ fn the_largest_exponent_agrees_with_the_twin_estimate() {
     assert!(s.exponents.windows(2).all(|w| w[0] >= w[1]));
     assert!(sum < 0.0, "the forced robot is dissipative: {sum}");
 }
+
+/// The FMU's contact outputs (computed only when requested): N_A, N_B and F_lat equal the
+/// model's KKT multipliers at the FMU's own state; their directional derivatives are exact
+/// (against central differences of the outputs); contact_ok follows the sign of the normal
+/// forces; and under the paper's forcing a wheel pulls within the first 0.2 s.
+#[test]
+fn the_fmu_reports_the_contact_forces() {
+    let sc = scenario(
+        "stop_time = 0.2\noutput_interval = 0.002\n[inputs]\nv_ref = 2.0\n\
+         [forcing]\nwhere = \"always\"\ndelta2_A = 0.5\ndelta2_B = 1.5\n",
+    );
+    let r = run(&sc, Interface::ModelExchange);
+    let col = |n: &str| r.trajectory.column(n).unwrap();
+    let (na, nb, ok) = (col("N_A"), col("N_B"), col("contact_ok"));
+    for k in 0..na.len() {
+        assert_eq!(
+            ok[k],
+            f64::from(u8::from(na[k] >= 0.0 && nb[k] >= 0.0)),
+            "row {k}"
+        );
+    }
+    assert!(
+        ok.contains(&0.0) && ok[0] == 1.0,
+        "the forcing lifts a wheel"
+    );
+    // The values against the KKT reference at one recorded state.
+    let robot = origami_robot::model::Robot::new(origami_robot::model::RobotParams {
+        drive_mode: origami_robot::model::DriveMode::Speed,
+        ..Default::default()
+    })
+    .unwrap();
+    let k = 37;
+    let row = &r.trajectory.rows[k];
+    let get = |n: &str| row[r.trajectory.index(n).unwrap()];
+    let states = [
+        "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+    ];
+    let x: [f64; 9] = std::array::from_fn(|i| get(states[i]));
+    let u = origami_robot::model::Inputs {
+        t_a: get("T_A"),
+        t_b: get("T_B"),
+        tau_a: 0.0,
+        tau_b: 0.0,
+        f_a: get("F_A"),
+        f_b: get("F_B"),
+        v_ref: get("v_ref"),
+    };
+    let mut dx = [0.0; 9];
+    let d = robot.derivatives(&x, &u, &mut dx).unwrap();
+    let (f, _) =
+        origami_robot::model::Lagrange8::new(&robot).contact_forces(&x, &u, [d.tau_a, d.tau_b]);
+    for (a, b, n) in [
+        (f.n_a, get("N_A"), "N_A"),
+        (f.n_b, get("N_B"), "N_B"),
+        (f.f_lat, get("F_lat"), "F_lat"),
+    ] {
+        assert!(
+            (a - b).abs() < 1e-8 * (1.0 + a.abs()),
+            "{n}: KKT {a} vs FMU {b}"
+        );
+    }
+    // Directional derivatives along R_A_dot and F_A against central differences.
+    let inst = fmu()
+        .instantiate("probe", Interface::ModelExchange)
+        .unwrap();
+    inst.set_number("drive_mode", 2.0).unwrap();
+    for (n, v) in [("v_ref", u.v_ref), ("F_A", u.f_a), ("F_B", u.f_b)] {
+        inst.set_number(n, v).unwrap();
+    }
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.event_iteration().unwrap();
+    inst.enter_continuous_time_mode().unwrap();
+    let md = &fmu().md;
+    let vr = |n: &str| md.real_vr(n).unwrap();
+    let outs = [vr("N_A"), vr("N_B"), vr("F_lat")];
+    let value = |x: &[f64; 9], f_a: f64| -> [f64; 3] {
+        inst.set_continuous_states(x).unwrap();
+        inst.set_real(&[vr("F_A")], &[f_a]).unwrap();
+        let mut o = [0.0; 3];
+        inst.get_real(&outs, &mut o).unwrap();
+        o
+    };
+    for (known, step) in [("R_A_dot", 1e-4), ("F_A", 1e-3)] {
+        let mut dd = [0.0; 3];
+        value(&x, u.f_a);
+        inst.get_directional_derivative(&outs, &[vr(known)], &[1.0], &mut dd)
+            .unwrap();
+        let (mut xp, mut xm) = (x, x);
+        let (mut fp, mut fm) = (u.f_a, u.f_a);
+        if known == "F_A" {
+            fp += step;
+            fm -= step;
+        } else {
+            xp[7] += step;
+            xm[7] -= step;
+        }
+        let (p, m) = (value(&xp, fp), value(&xm, fm));
+        for i in 0..3 {
+            let fd = (p[i] - m[i]) / (2.0 * step);
+            assert!(
+                (dd[i] - fd).abs() < 1e-5 * (1.0 + fd.abs()),
+                "d{}/d{known}: exact {} vs {fd}",
+                ["N_A", "N_B", "F_lat"][i],
+                dd[i]
+            );
+        }
+    }
+}
+
+/// An SSP archive whose component or parameter file points outside the archive is refused.
+#[test]
+fn an_ssp_pointing_outside_its_archive_is_refused() {
+    use std::io::Write;
+    let dir = tempfile::tempdir().unwrap();
+    for (source, ssv, why) in [
+        ("../x.fmu", "", "inside the archive"),
+        ("/abs/x.fmu", "", "inside the archive"),
+        ("C:x.fmu", "", "inside the archive"),
+        ("resources/x.fmu", "../p.ssv", "parameter file"),
+    ] {
+        let binding = if ssv.is_empty() {
+            String::new()
+        } else {
+            format!("<ssd:ParameterBindings><ssd:ParameterBinding source=\"{ssv}\"/></ssd:ParameterBindings>")
+        };
+        let ssd = format!(
+            "<?xml version=\"1.0\"?>\n<ssd:SystemStructureDescription xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"s\">\
+             <ssd:System name=\"s\"><ssd:Elements><ssd:Component name=\"c\" source=\"{source}\">{binding}</ssd:Component></ssd:Elements></ssd:System>\
+             </ssd:SystemStructureDescription>"
+        );
+        let path = dir.path().join("t.ssp");
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+        z.start_file(
+            "SystemStructure.ssd",
+            zip::write::SimpleFileOptions::default(),
+        )
+        .unwrap();
+        z.write_all(ssd.as_bytes()).unwrap();
+        z.finish().unwrap();
+        let e = master::ssp::Ssp::read(&path).unwrap_err();
+        assert!(e.contains(why), "{source} {ssv}: {e}");
+    }
+}

@@ -166,7 +166,12 @@ fn model_structure_is_consistent() {
     let doc = roxmltree::Document::parse(&xml).expect("well-formed XML");
     let n_outputs = VARIABLES
         .iter()
-        .filter(|v| matches!(v.access, Access::State(_) | Access::Output { .. }))
+        .filter(|v| {
+            matches!(
+                v.access,
+                Access::State(_) | Access::Output { .. } | Access::Costly { .. }
+            )
+        })
         .count();
     let (outputs, derivatives) = (unknowns(&doc, "Outputs"), unknowns(&doc, "Derivatives"));
     assert_eq!(outputs.len(), n_outputs);
@@ -291,8 +296,18 @@ fn readme_variable_table_is_current() {
 #[test]
 fn exact_outputs_are_every_real_output() {
     let names = RobotFmu::info().exact_output_names();
-    assert_eq!(names.len(), 30, "{names:?}");
-    for n in ["theta", "E_kin", "E_total", "x_G", "L1_A_dot", "P_diss"] {
+    assert_eq!(names.len(), 34, "{names:?}");
+    for n in [
+        "theta",
+        "E_kin",
+        "E_total",
+        "x_G",
+        "L1_A_dot",
+        "P_diss",
+        "N_A",
+        "F_lat",
+        "contact_ok",
+    ] {
         assert!(names.contains(&n), "{n} missing from {names:?}");
     }
     assert!(!names

@@ -182,6 +182,8 @@ pub struct Cache<M: FmuModel> {
     /// What the model returned with `dx`.
     pub derived: Option<M::Derived>,
     pub outputs: Option<M::Outputs>,
+    /// The costly outputs, computed only when one is requested.
+    pub costly: Option<M::Costly>,
     /// Number of derivative and output evaluations (for tests of the caching).
     pub evaluations: u64,
     pub output_evaluations: u64,
@@ -264,6 +266,7 @@ impl<M: FmuModel> Instance<M> {
                 dx_valid: false,
                 derived: None,
                 outputs: None,
+                costly: None,
                 evaluations: 0,
                 output_evaluations: 0,
             },
@@ -307,6 +310,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn invalidate(&mut self) {
         self.cache.dx_valid = false;
         self.cache.outputs = None;
+        self.cache.costly = None;
         self.cs.fsal_valid = false;
     }
 
@@ -346,21 +350,42 @@ impl<M: FmuModel> Instance<M> {
         Ok(&self.cache.dx)
     }
 
+    /// The current point (time, states, inputs, discrete states).
+    pub(super) fn at(&self) -> At<'_> {
+        At {
+            t: self.time,
+            x: &self.x,
+            u: &self.u,
+            disc: &self.disc,
+        }
+    }
+
     /// The outputs at the current point, computed at most once per change.
     pub fn outputs(&mut self) -> Result<&M::Outputs, Problem> {
         if self.cache.outputs.is_none() {
             self.cache.output_evaluations += 1;
             self.derivatives()?;
             let d = self.cache.derived.expect("set with the derivatives");
-            let at = At {
-                t: self.time,
-                x: &self.x,
-                u: &self.u,
-                disc: &self.disc,
-            };
-            let o = self.model.as_ref().expect("built").outputs(&at, &d);
+            let o = self.model.as_ref().expect("built").outputs(&self.at(), &d);
             self.cache.outputs = Some(o);
         }
         Ok(self.cache.outputs.as_ref().expect("just computed"))
+    }
+
+    /// The costly outputs at the current point, computed at most once per change and only
+    /// when one of them is requested.
+    pub fn costly(&mut self) -> Result<&M::Costly, Problem> {
+        if self.cache.costly.is_none() {
+            self.derivatives()?;
+            let d = self.cache.derived.expect("set with the derivatives");
+            let c = self
+                .model
+                .as_ref()
+                .expect("built")
+                .costly_outputs(&self.at(), &d)
+                .map_err(Problem::from)?;
+            self.cache.costly = Some(c);
+        }
+        Ok(self.cache.costly.as_ref().expect("just computed"))
     }
 }

@@ -144,6 +144,7 @@ impl<M: FmuModel> Instance<M> {
                 Access::Discrete(i) => self.disc[i],
                 Access::Derivative(i) => self.derivatives()?[i],
                 Access::Output { get, .. } => get(self.outputs()?),
+                Access::Costly { get, .. } => get(self.costly()?),
                 Access::Param { get, .. } => get(&self.params),
                 Access::Calculated(f) => f(self.model()?),
                 Access::Integer { .. } => {
@@ -425,7 +426,9 @@ impl<M: FmuModel> Instance<M> {
             let v = lookup::<M>(vr)?;
             match v.access {
                 Access::State(_) | Access::Input(_) => {}
-                Access::Derivative(_) | Access::Output { .. } => needs_model = true,
+                Access::Derivative(_) | Access::Output { .. } | Access::Costly { .. } => {
+                    needs_model = true
+                }
                 _ => {
                     return Err(Problem::error(format!(
                         "the directional derivative of {} (value reference {vr}) is not \
@@ -439,14 +442,8 @@ impl<M: FmuModel> Instance<M> {
         let point = if needs_model {
             // The real part must be valid (the same checks as fmi2GetDerivatives).
             self.derivatives()?;
-            let at = At {
-                t: self.time,
-                x: &self.x,
-                u: &self.u,
-                disc: &self.disc,
-            };
             let model = self.model.as_ref().expect("built with the derivatives");
-            Some(model.eval_dual(&at, &self.seed_x, &self.seed_u))
+            Some(model.eval_dual(&self.at(), &self.seed_x, &self.seed_u))
         } else {
             None
         };
@@ -457,6 +454,10 @@ impl<M: FmuModel> Instance<M> {
                 (Access::Input(i), _) => self.seed_u[i],
                 (Access::Derivative(i), Some(p)) => M::dual_derivative(p, i),
                 (Access::Output { exact, .. }, Some(p)) => exact(p).eps,
+                (Access::Costly { exact, .. }, Some(_)) => {
+                    let model = self.model.as_ref().expect("built with the derivatives");
+                    exact(model, &self.at(), &self.seed_x, &self.seed_u)
+                }
                 _ => unreachable!("checked above"),
             };
             *out = finite_out(v, value)?;

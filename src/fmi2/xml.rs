@@ -232,7 +232,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
         let vr = vr as u32;
         match v.access {
             Access::State(_) => unknown(&mut o, vr, Some(&[(vr, true)])),
-            Access::Output { .. } => unknown(&mut o, vr, deps_of(vr)),
+            Access::Output { .. } | Access::Costly { .. } => unknown(&mut o, vr, deps_of(vr)),
             Access::Discrete(_) => unknown(&mut o, vr, None),
             _ => {}
         }

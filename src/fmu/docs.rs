@@ -24,7 +24,7 @@ fn groups<M: FmuModel>() -> [(&'static str, Pick<M>, bool); 7] {
         ),
         (
             "Outputs",
-            |v| matches!(v.access, Access::Output { .. }),
+            |v| matches!(v.access, Access::Output { .. } | Access::Costly { .. }),
             false,
         ),
         (

@@ -22,7 +22,12 @@ pub fn dependencies<M: FmuModel>() -> Result<DependencyTable, ModelError> {
         .variables
         .iter()
         .enumerate()
-        .filter(|(_, v)| matches!(v.access, Access::Derivative(_) | Access::Output { .. }))
+        .filter(|(_, v)| {
+            matches!(
+                v.access,
+                Access::Derivative(_) | Access::Output { .. } | Access::Costly { .. }
+            )
+        })
         .map(|(i, _)| i as u32)
         .collect();
     let mut nonzero = vec![vec![false; knowns.len()]; unknowns.len()];
@@ -52,6 +57,7 @@ pub fn dependencies<M: FmuModel>() -> Result<DependencyTable, ModelError> {
                     let e = match info.variables[uvr as usize].access {
                         Access::Derivative(i) => M::dual_derivative(&point, i),
                         Access::Output { exact, .. } => exact(&point).eps,
+                        Access::Costly { exact, .. } => exact(&model, &at, &sx, &su),
                         _ => unreachable!("unknowns are derivatives and exact outputs"),
                     };
                     if e != 0.0 {

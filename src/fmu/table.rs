@@ -22,6 +22,9 @@ pub trait FmuModel: Sized + Clone + 'static {
     type Outputs: Copy;
     /// The model evaluated on dual numbers (seeded states and inputs).
     type DualPoint;
+    /// Outputs that cost more than all the others together (the robot's contact forces),
+    /// computed only when one of them is requested (`()` for a model without).
+    type Costly: Copy;
 
     /// The model's description: identifier, GUID, variable table, units, experiment.
     fn info() -> &'static ModelInfo<Self>;
@@ -46,6 +49,9 @@ pub trait FmuModel: Sized + Clone + 'static {
 
     /// All outputs at a point, from what [`FmuModel::derivatives`] returned there.
     fn outputs(&self, at: &At, derived: &Self::Derived) -> Self::Outputs;
+
+    /// The costly outputs at a point (see [`FmuModel::Costly`]).
+    fn costly_outputs(&self, at: &At, derived: &Self::Derived) -> Result<Self::Costly, ModelError>;
 
     /// The model on dual numbers: derivatives and outputs with the directional seeds.
     fn eval_dual(&self, at: &At, seed_x: &[f64], seed_u: &[f64]) -> Self::DualPoint;
@@ -88,6 +94,12 @@ pub enum Access<M: FmuModel> {
     Output {
         get: fn(&M::Outputs) -> f64,
         exact: fn(&M::DualPoint) -> num_dual::Dual64,
+    },
+    /// A costly output: its value from the costly outputs, and its exact directional
+    /// derivative along state and input seeds, computed on its own.
+    Costly {
+        get: fn(&M::Costly) -> f64,
+        exact: fn(&M, &At, &[f64], &[f64]) -> f64,
     },
     /// Discrete state `i`, an output that changes only at events (a sampled controller).
     Discrete(usize),
@@ -186,7 +198,10 @@ impl<M: FmuModel> Variable<M> {
     pub fn causality(&self) -> Causality {
         match self.access {
             Access::Input(_) => Causality::Input,
-            Access::State(_) | Access::Output { .. } | Access::Discrete(_) => Causality::Output,
+            Access::State(_)
+            | Access::Output { .. }
+            | Access::Costly { .. }
+            | Access::Discrete(_) => Causality::Output,
             Access::Derivative(_) => Causality::Local,
             Access::Param { .. } | Access::Integer { .. } => Causality::Parameter,
             Access::Calculated(_) => Causality::CalculatedParameter,
@@ -212,6 +227,7 @@ impl<M: FmuModel> Variable<M> {
             }
             Access::Derivative(_)
             | Access::Output { .. }
+            | Access::Costly { .. }
             | Access::Discrete(_)
             | Access::Calculated(_) => Some(Initial::Calculated),
         }
@@ -335,7 +351,7 @@ impl<M: FmuModel> ModelInfo<M> {
     pub fn exact_output_names(&self) -> Vec<&'static str> {
         self.variables
             .iter()
-            .filter(|v| matches!(v.access, Access::Output { .. }))
+            .filter(|v| matches!(v.access, Access::Output { .. } | Access::Costly { .. }))
             .map(|v| v.name)
             .collect()
     }
@@ -379,6 +395,7 @@ impl<M: FmuModel> Defaults<M> {
             Access::Integer { get, .. } => Some(get(&self.params).to_string()),
             Access::Derivative(_)
             | Access::Output { .. }
+            | Access::Costly { .. }
             | Access::Discrete(_)
             | Access::Calculated(_) => None,
         }

@@ -403,6 +403,7 @@ impl FmuModel for HeaterFmu {
     type Derived = HeaterOutputs;
     type Outputs = HeaterOutputs;
     type DualPoint = DualPoint;
+    type Costly = ();
 
     fn info() -> &'static ModelInfo<Self> {
         &INFO
@@ -447,6 +448,10 @@ impl FmuModel for HeaterFmu {
 
     fn outputs(&self, _at: &At, derived: &HeaterOutputs) -> HeaterOutputs {
         *derived
+    }
+
+    fn costly_outputs(&self, _at: &At, _derived: &Self::Derived) -> Result<(), ModelError> {
+        Ok(())
     }
 
     fn eval_dual(&self, at: &At, seed_x: &[f64], seed_u: &[f64]) -> DualPoint {

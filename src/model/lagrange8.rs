@@ -62,15 +62,15 @@ pub struct Lagrange8Solution {
 
 /// The forces the floor exerts on the robot (world frame) [N].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactForces {
+pub struct ContactForces<S = Real> {
     /// Upward normal force at the contact of wheel A / B.
-    pub n_a: Real,
-    pub n_b: Real,
+    pub n_a: S,
+    pub n_b: S,
     /// Force at H along the robot's left (the no-side-slip constraint, Eq. 21).
-    pub f_lat: Real,
+    pub f_lat: S,
     /// Force along the heading at the contact of wheel A / B (rolling, Eqs. 15, 16).
-    pub traction_a: Real,
-    pub traction_b: Real,
+    pub traction_a: S,
+    pub traction_b: S,
 }
 
 /// The 8-coordinate, 4-multiplier reference model.
@@ -127,7 +127,7 @@ impl<'a> Lagrange8<'a> {
 
     /// Potential energy: gravity of the three bodies from their world heights, plus the
     /// actuators of both wheels (Eq. 26).
-    pub fn potential<S: Scalar>(&self, q: &[S; 9], t_a: Real, t_b: Real) -> S {
+    pub fn potential<S: Scalar>(&self, q: &[S; 9], t_a: S, t_b: S) -> S {
         let rb = self.robot;
         let p = rb.params();
         let (s, c) = q[3].sin_cos();
@@ -137,8 +137,8 @@ impl<'a> Lagrange8<'a> {
         let zg = q[8] + rbar * c;
         let za = zg - s * p.chassis.d;
         let zb = zg + s * p.chassis.d;
-        let wa = rb.wheel().shape(q[4], S::from(t_a));
-        let wb = rb.wheel().shape(q[5], S::from(t_b));
+        let wa = rb.wheel().shape(q[4], t_a);
+        let wb = rb.wheel().shape(q[5], t_b);
         (zg * p.chassis.m_g + (za + zb) * p.wheel.m_w) * p.g
             + wa.e_sma
             + wa.e_bias
@@ -221,36 +221,44 @@ impl<'a> Lagrange8<'a> {
     /// dual numbers: time derivatives from a dual along xdot, the partials from a second.
     /// z gives N_A + N_B, theta gives lever (N_B - N_A), x and y the traction sum and the
     /// lateral force, phi_A and phi_B each wheel's traction.
-    pub fn contact_forces_along(
+    pub fn contact_forces_along<S: Scalar>(
         &self,
-        x: &StateVec<Real>,
-        xdot: &StateVec<Real>,
-        u: &Inputs<Real>,
-        tau: [Real; 2],
-    ) -> ContactForces {
-        type D = Dual<Real, Real>;
-        type DD = Dual<D, Real>;
+        x: &StateVec<S>,
+        xdot: &StateVec<S>,
+        u: &Inputs<S>,
+        tau: [S; 2],
+    ) -> ContactForces<S> {
         let p = self.robot.params();
-        let xt: StateVec<D> = std::array::from_fn(|i| Dual::new(x[i], xdot[i]));
+        let xt: StateVec<Dual<S, Real>> = std::array::from_fn(|i| Dual::new(x[i], xdot[i]));
         // q(t) and qdot(t): their dual parts are qdot and qddot.
         let (qt, qdt) = self.coordinates(&xt, [0.3, -1.1]);
+        let zero = || Dual::<S, Real>::from_re(S::zero());
         // d/dt dT/dqdot_j along the motion.
-        let momentum_rate = |j: usize| -> Real {
-            let q2: [DD; 9] = std::array::from_fn(|i| Dual::from_re(qt[i]));
-            let qd2: [DD; 9] = std::array::from_fn(|i| {
-                Dual::new(qdt[i], D::from_re(if i == j { 1.0 } else { 0.0 }))
+        let momentum_rate = |j: usize| -> S {
+            let q2: [Dual<Dual<S, Real>, Real>; 9] = std::array::from_fn(|i| Dual::from_re(qt[i]));
+            let qd2: [Dual<Dual<S, Real>, Real>; 9] = std::array::from_fn(|i| {
+                Dual::new(
+                    qdt[i],
+                    if i == j {
+                        Dual::from_re(S::one())
+                    } else {
+                        zero()
+                    },
+                )
             });
             self.kinetic(&q2, &qd2).eps.eps
         };
-        let q: [Real; 9] = std::array::from_fn(|i| qt[i].re);
-        let qd: [Real; 9] = std::array::from_fn(|i| qdt[i].re);
-        // dT/dq_j + ... and dV/dq_j by one dual seed each.
-        let partial = |j: usize| -> Real {
-            let qs: [D; 9] =
-                std::array::from_fn(|i| Dual::new(q[i], if i == j { 1.0 } else { 0.0 }));
-            let qds: [D; 9] = std::array::from_fn(|i| Dual::from_re(qd[i]));
+        let q: [S; 9] = std::array::from_fn(|i| qt[i].re);
+        let qd: [S; 9] = std::array::from_fn(|i| qdt[i].re);
+        // dV/dq_j - dT/dq_j by one dual seed each.
+        let partial = |j: usize| -> S {
+            let qs: [Dual<S, Real>; 9] =
+                std::array::from_fn(|i| Dual::new(q[i], if i == j { S::one() } else { S::zero() }));
+            let qds: [Dual<S, Real>; 9] = std::array::from_fn(|i| Dual::from_re(qd[i]));
             let dt = self.kinetic(&qs, &qds).eps;
-            let dv = self.potential(&qs, u.t_a, u.t_b).eps;
+            let dv = self
+                .potential(&qs, Dual::from_re(u.t_a), Dual::from_re(u.t_b))
+                .eps;
             dv - dt
         };
         let e = |j: usize| momentum_rate(j) + partial(j);
@@ -258,15 +266,14 @@ impl<'a> Lagrange8<'a> {
         let rg = roll_geometry(q[4], q[5], p.chassis.d);
         let lever = rg.cos_theta * p.chassis.d - (q[4] - q[5]) * 0.5 * rg.sin_theta;
         let (ex, ey, ez, eth) = (e(0), e(1), e(8), e(3));
-        let sum = ez;
         let diff = eth / lever;
         ContactForces {
-            n_a: 0.5 * (sum - diff),
-            n_b: 0.5 * (sum + diff),
+            n_a: (ez - diff) * 0.5,
+            n_b: (ez + diff) * 0.5,
             f_lat: cp * ey - sp * ex,
             // (A' lambda)_phi_i = -R_i traction_i = E_phi_i, with Q_phi_i = tau_i - xi_w phidot_i.
-            traction_a: -(e(6) - (tau[0] - p.xi_w * qd[6])) / q[4],
-            traction_b: -(e(7) - (tau[1] - p.xi_w * qd[7])) / q[5],
+            traction_a: -(e(6) - (tau[0] - qd[6] * p.xi_w)) / q[4],
+            traction_b: -(e(7) - (tau[1] - qd[7] * p.xi_w)) / q[5],
         }
     }
 
@@ -295,7 +302,7 @@ impl<'a> Lagrange8<'a> {
         let (_, dv) = gradient(
             |qq| {
                 let a: [_; 9] = std::array::from_fn(|i| qq[i]);
-                self.potential(&a, u.t_a, u.t_b)
+                self.potential(&a, u.t_a.into(), u.t_b.into())
             },
             qv,
         );

@@ -4,7 +4,10 @@ pub mod variables;
 
 use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, StructureSample};
 use crate::model::params_check::temperature_input;
-use crate::model::{idx, Derived, Inputs, ModelError, Outputs, Real, Robot, RobotParams, NX};
+use crate::model::{
+    idx, ContactForces, Derived, Inputs, Lagrange8, ModelError, Outputs, Real, Robot, RobotParams,
+    NX,
+};
 use num_dual::Dual64;
 
 pub use self::variables::{DRIVE_MODES, VARIABLES};
@@ -106,6 +109,23 @@ pub fn eval_dual(
     }
 }
 
+/// The contact forces on dual numbers along the seeds (the exact directional derivatives of
+/// the costly outputs).
+pub fn contact_dual(
+    f: &RobotFmu,
+    at: &At,
+    seed_x: &[f64],
+    seed_u: &[f64],
+) -> ContactForces<Dual64> {
+    let p = eval_dual(&f.robot, at.x, &inputs_of(at.u), seed_x, seed_u);
+    Lagrange8::new(&f.robot).contact_forces_along(
+        &p.x,
+        &p.dx,
+        &p.u,
+        [p.derived.tau_a, p.derived.tau_b],
+    )
+}
+
 /// A small deterministic generator (xorshift64*), so that the XML is reproducible.
 struct Rng(u64);
 
@@ -203,6 +223,7 @@ impl FmuModel for RobotFmu {
     type Derived = Derived<Real>;
     type Outputs = Outputs<Real>;
     type DualPoint = DualPoint;
+    type Costly = ContactForces<Real>;
 
     fn info() -> &'static ModelInfo<Self> {
         &INFO
@@ -246,6 +267,23 @@ impl FmuModel for RobotFmu {
     fn outputs(&self, at: &At, derived: &Derived<Real>) -> Outputs<Real> {
         self.robot
             .outputs_with(&state_of(at.x), &inputs_of(at.u), derived)
+    }
+
+    /// The floor's reactions (docs/MODEL.md §6b): about 47 evaluations of the derivatives.
+    fn costly_outputs(
+        &self,
+        at: &At,
+        derived: &Derived<Real>,
+    ) -> Result<ContactForces<Real>, ModelError> {
+        let (x, u) = (state_of(at.x), inputs_of(at.u));
+        let mut dx = [0.0; NX];
+        self.robot.derivatives(&x, &u, &mut dx)?;
+        Ok(Lagrange8::new(&self.robot).contact_forces_along(
+            &x,
+            &dx,
+            &u,
+            [derived.tau_a, derived.tau_b],
+        ))
     }
 
     fn eval_dual(&self, at: &At, seed_x: &[f64], seed_u: &[f64]) -> DualPoint {

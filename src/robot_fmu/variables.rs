@@ -3,7 +3,7 @@
 //! layers, the model descriptions (including `derivative=` indices and `ModelStructure`) and
 //! the documentation. Start values are never written here: they are read from
 //! [`RobotParams::default`], [`Robot::default_state`] and [`Inputs::default`].
-use super::{DualPoint, RobotFmu};
+use super::{contact_dual, DualPoint, RobotFmu};
 use crate::fmu::{unit, Access, Enumeration, Unit, Variable};
 use crate::model::{idx, DriveMode, Outputs, Real, Robot, RobotParams};
 
@@ -75,6 +75,24 @@ const fn der(name: &'static str, i: usize, unit: &'static str, description: &'st
 macro_rules! output {
     // One formula for GetReal and for the exact derivatives (`Robot::outputs_with`).
     ($($t:tt)*) => { $crate::table_output!(Outputs, DualPoint, $($t)*) };
+}
+
+macro_rules! costly {
+    // A contact force: one formula on the f64 costly outputs and on their duals.
+    ($name:literal, $unit:literal, $desc:literal, |$c:ident| $get:expr) => {
+        V::new(
+            $name,
+            $unit,
+            $desc,
+            Access::Costly {
+                get: |$c: &crate::model::ContactForces<Real>| $get,
+                exact: |m, at, sx, su| {
+                    let $c = &contact_dual(m, at, sx, su);
+                    $get.eps
+                },
+            },
+        )
+    };
 }
 
 macro_rules! param {
@@ -520,5 +538,34 @@ pub static VARIABLES: &[V] = &[
         "m",
         "Largest wheel radius (fully open origami cell)",
         |r| r.cell().r_open
+    ),
+    // The floor's reactions (computed only when requested: about 47 evaluations).
+    costly!(
+        "N_A",
+        "N",
+        "Normal force of the floor on wheel A, upward (negative: the bilateral contact pulls; a real wheel would lift off)",
+        |c| c.n_a
+    ),
+    costly!(
+        "N_B",
+        "N",
+        "Normal force of the floor on wheel B, upward (negative: the bilateral contact pulls; a real wheel would lift off)",
+        |c| c.n_b
+    ),
+    costly!(
+        "F_lat",
+        "N",
+        "Lateral force of the floor at H, towards the robot's left (the no-side-slip constraint)",
+        |c| c.f_lat
+    ),
+    V::new(
+        "contact_ok",
+        "1",
+        "1 while the floor pushes on both wheels (N_A, N_B >= 0), 0 while the bilateral contact \
+         holds a wheel down (the real robot would hop)",
+        Access::Costly {
+            get: |c| f64::from(u8::from(c.n_a >= 0.0 && c.n_b >= 0.0)),
+            exact: |_, _, _, _| 0.0,
+        },
     ),
 ];

@@ -218,6 +218,7 @@ impl FmuModel for SteeringFmu {
     type Derived = ();
     type Outputs = ();
     type DualPoint = ();
+    type Costly = ();
 
     fn info() -> &'static ModelInfo<Self> {
         &INFO
@@ -256,6 +257,10 @@ impl FmuModel for SteeringFmu {
     }
 
     fn outputs(&self, _at: &At, _derived: &()) {}
+
+    fn costly_outputs(&self, _at: &At, _derived: &Self::Derived) -> Result<(), ModelError> {
+        Ok(())
+    }
 
     fn eval_dual(&self, _at: &At, _seed_x: &[f64], _seed_u: &[f64]) {}
 
