@@ -47,6 +47,19 @@ fn run(sc: &Scenario, interface: Interface) -> master::Run {
     r
 }
 
+/// The largest difference of one recorded column between two runs on the same output grid.
+fn gap(a: &master::Run, b: &master::Run, name: &str) -> f64 {
+    let (p, q) = (
+        a.trajectory.column(name).unwrap(),
+        b.trajectory.column(name).unwrap(),
+    );
+    assert_eq!(p.len(), q.len(), "{name}: different output grids");
+    p.iter()
+        .zip(&q)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
 /// The case of the one-master issue: a profile corner at 0.018 s and outputs every 0.002 s
 /// (9 x 0.002 = 0.018000000000000002): the two instants are one, no sliver step is taken.
 #[test]
@@ -101,21 +114,10 @@ fn analytic_inputs_need_no_restarts_and_agree_with_a_fine_table() {
     let a = run(&analytic, Interface::ModelExchange);
     let b = run(&table, Interface::ModelExchange);
     // Chord error of the table: 20 K (w h)^2 / 8 with h = 1 ms, 1e-4 K.
-    let ta = a.trajectory.column("T_A").unwrap();
-    let tb = b.trajectory.column("T_A").unwrap();
-    let dt = ta
-        .iter()
-        .zip(&tb)
-        .map(|(p, q)| (p - q).abs())
-        .fold(0.0, f64::max);
+    let dt = gap(&a, &b, "T_A");
     assert!(dt < 1e-4, "T_A differs by {dt} K");
     let ra = a.trajectory.column("R_A").unwrap();
-    let rb = b.trajectory.column("R_A").unwrap();
-    let dr = ra
-        .iter()
-        .zip(&rb)
-        .map(|(p, q)| (p - q).abs())
-        .fold(0.0, f64::max);
+    let dr = gap(&a, &b, "R_A");
     let swing =
         ra.iter().fold(f64::MIN, |m, v| m.max(*v)) - ra.iter().fold(f64::MAX, |m, v| m.min(*v));
     assert!(swing > 1e-3, "the temperature moves the wheel: {swing} m");
@@ -138,7 +140,7 @@ fn model_exchange_and_co_simulation_agree_on_the_forced_robot() {
     let me = run(&sc, Interface::ModelExchange);
     let fa = me.trajectory.column("F_A").unwrap();
     assert!(fa.iter().any(|f| f.abs() > 5.0), "the forcing is applied");
-    let gap = |h: f64| -> f64 {
+    let me_cs = |h: f64| -> f64 {
         let cs = master::run(
             fmu(),
             &sc,
@@ -151,19 +153,12 @@ fn model_exchange_and_co_simulation_agree_on_the_forced_robot() {
         assert!(cs.failed.is_none(), "{:?}", cs.failed);
         ["R_A", "R_B", "x", "y"]
             .iter()
-            .map(|n| {
-                let a = me.trajectory.column(n).unwrap();
-                let b = cs.trajectory.column(n).unwrap();
-                a.iter()
-                    .zip(&b)
-                    .map(|(p, q)| (p - q).abs())
-                    .fold(0.0, f64::max)
-            })
+            .map(|n| gap(&me, &cs, n))
             .fold(0.0, f64::max)
     };
     // Within a communication step the FMU ramps the forcing linearly: an error of order
     // (omega h)^2, so the gap shrinks 100 times for 10 times shorter steps.
-    let (coarse, fine) = (gap(1e-4), gap(1e-5));
+    let (coarse, fine) = (me_cs(1e-4), me_cs(1e-5));
     eprintln!("ME - CS: {coarse:e} m at h = 0.1 ms, {fine:e} m at h = 0.01 ms");
     assert!(fine < 1e-6, "ME and CS differ by {fine} m");
     assert!(coarse / fine > 30.0, "{coarse} -> {fine}: not second order");
