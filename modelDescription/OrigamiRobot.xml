@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{acd6b13c-e82b-0656-705c-4c8de421b426}"
+  guid="{393d7484-e48f-2af9-4dc2-5b746252d27b}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -13,10 +13,10 @@
   generationTool="origami_robot 0.1.0"
   generationDateAndTime="2026-12-16T00:00:00Z"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="2">
   <ModelExchange
     modelIdentifier="OrigamiRobot"
-    completedIntegratorStepNotNeeded="true"
+    completedIntegratorStepNotNeeded="false"
     needsExecutionTool="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
@@ -100,6 +100,13 @@
       <Enumeration>
         <Item name="torque" value="1" description="The motor torques tau_A, tau_B are inputs"/>
         <Item name="speed" value="2" description="A speed servo applies one common torque so that v follows v_ref (time constant T_v)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="LiftOff" description="What the FMU does when the floor would have to pull a wheel down">
+      <Enumeration>
+        <Item name="ignore" value="1" description="No check: the event indicators are constant 1 and cost nothing"/>
+        <Item name="warn" value="2" description="A warning, once per run and wheel, the first time its normal force is negative"/>
+        <Item name="stop" value="3" description="The run ends where a normal force crosses zero (fmi2Discard in Co-Simulation, terminateSimulation in Model Exchange)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -1054,6 +1061,16 @@
       variability="continuous"
       initial="calculated">
       <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable
+      name="lift_off"
+      valueReference="95"
+      description="What the FMU does when the floor would have to pull a wheel down (a negative N_A or N_B): ignore, warn (once per run and wheel) or stop the run at the crossing"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="LiftOff" start="2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

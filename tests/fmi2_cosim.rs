@@ -55,8 +55,13 @@ impl Cs {
         };
         unsafe {
             assert_eq!(fmi2SetupExperiment(c, 1, tol, 0.0, 0, 0.0), fmi2OK);
+            // The solver is under test here, not the contact: the pulses below lift a
+            // wheel, so the lift-off check is off unless a test asks for it (its own test:
+            // tests/lift_off.rs, and `the_lift_off_watch_leaves_the_solution_bit_for_bit`).
+            let ignore = 1;
+            assert_eq!(fmi2SetInteger(c, &vr("lift_off"), 1, &ignore), fmi2OK);
             for (n, v) in params {
-                if *n == "drive_mode" {
+                if *n == "drive_mode" || *n == "lift_off" {
                     assert_eq!(fmi2SetInteger(c, &vr(n), 1, &(*v as i32)), fmi2OK);
                 } else {
                     assert_eq!(cs.set(n, *v), fmi2OK, "{n}");
@@ -525,6 +530,8 @@ fn reset_repeats_the_run_bit_for_bit() {
         assert_eq!(fmi2Reset(cs.c), fmi2OK);
         assert_eq!(fmi2SetupExperiment(cs.c, 1, 1e-8, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2SetInteger(cs.c, &vr("drive_mode"), 1, &2), fmi2OK);
+        // Reset brought back the default (warn), as for every parameter.
+        assert_eq!(fmi2SetInteger(cs.c, &vr("lift_off"), 1, &1), fmi2OK);
         assert_eq!(cs.set("v", 2.0), fmi2OK);
         assert_eq!(cs.set("v_ref", 2.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(cs.c), fmi2OK);
@@ -582,5 +589,48 @@ fn call_sequence_and_bad_steps_are_errors() {
     unsafe {
         assert_eq!(fmi2SetTime(cs.c, 0.1), fmi2Error);
         assert!(cs.last().contains("illegal call sequence"));
+    }
+}
+
+/// The lift-off watch only reads the solver's accepted points and dense output: with
+/// `lift_off = warn` the states are the same bits as with `ignore`, the steps where a
+/// wheel first lifts off return fmi2Warning (once per wheel, with the located time inside
+/// that step), and every other step fmi2OK.
+#[test]
+fn the_lift_off_watch_leaves_the_solution_bit_for_bit() {
+    let run = |lift_off: f64| {
+        let params: Vec<(&str, f64)> = SPEED
+            .iter()
+            .copied()
+            .chain([("lift_off", lift_off)])
+            .collect();
+        let cs = Cs::new(1e-8, &params);
+        let h = 0.01;
+        let mut warned_at = Vec::new();
+        let mut states = Vec::new();
+        for k in 0..200 {
+            let t = k as f64 * h;
+            assert_eq!(cs.set("T_A", t_a_pulse(t + 0.5 * h)), fmi2OK);
+            match cs.step(t, h) {
+                fmi2OK => {}
+                fmi2Warning => warned_at.push((t, cs.last())),
+                s => panic!("t = {t}: {s:?} {}", cs.last()),
+            }
+            states.push(cs.states().map(f64::to_bits));
+        }
+        (states, warned_at)
+    };
+    let (quiet, none) = run(1.0);
+    let (watched, warnings) = run(2.0);
+    assert!(none.is_empty(), "{none:?}");
+    assert_eq!(quiet, watched, "the watch changed the solution");
+    assert!(!warnings.is_empty() && warnings.len() <= 2, "{warnings:?}");
+    for (t, m) in &warnings {
+        let rest = &m[m.find("at t = ").expect("a time") + 7..];
+        let located: f64 = rest[..rest.find(' ').unwrap()].parse().unwrap();
+        assert!(
+            *t <= located && located <= t + 0.01,
+            "step at {t}, located {located}: {m}"
+        );
     }
 }

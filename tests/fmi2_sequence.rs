@@ -93,7 +93,12 @@ impl Fmu {
         unsafe {
             assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK);
             let mut info = fmi2EventInfo::default();
-            assert_eq!(fmi2NewDiscreteStates(self.c, &mut info), fmi2OK);
+            // A warning only for a wheel the start pulls off the floor (tests/lift_off.rs).
+            match fmi2NewDiscreteStates(self.c, &mut info) {
+                fmi2OK => {}
+                fmi2Warning => assert!(self.last().message.contains("would lift off")),
+                s => panic!("fmi2NewDiscreteStates: {s:?}"),
+            }
             assert_eq!(info.newDiscreteStatesNeeded, fmi2False);
             assert_eq!(fmi2EnterContinuousTimeMode(self.c), fmi2OK);
         }
@@ -370,7 +375,9 @@ fn null_pointers_and_zero_lengths() {
         assert_eq!(fmi2GetBoolean(f.c, null(), 0, null_mut()), fmi2OK);
         assert_eq!(fmi2GetString(f.c, null(), 0, null_mut()), fmi2OK);
         assert_eq!(fmi2SetReal(f.c, null(), 0, null()), fmi2OK);
-        assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 0), fmi2OK);
+        // The robot has two indicators: NULL for them is an error, a wrong count too.
+        assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 2), fmi2Error);
+        assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 0), fmi2Error);
         assert_eq!(
             fmi2GetDirectionalDerivative(f.c, null(), 0, null(), 0, null(), null_mut()),
             fmi2OK
@@ -1093,6 +1100,7 @@ fn the_integration_hot_path_does_not_allocate() {
     let mut dd = [0.0; NX];
     let mut dx = [0.0; NX];
     let mut v = 0.0;
+    let mut z = [0.0; 2];
     let before = allocations();
     for i in 0..100 {
         x[idx::V] = 1e-3 * i as f64;
@@ -1103,7 +1111,10 @@ fn the_integration_hot_path_does_not_allocate() {
             assert_eq!(fmi2SetContinuousStates(f.c, x.as_ptr(), NX), fmi2OK);
             assert_eq!(fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX), fmi2OK);
             assert_eq!(fmi2GetReal(f.c, &vr_der, 1, &mut v), fmi2OK);
-            assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 0), fmi2OK);
+            // The normal forces (computed once per point: CompletedIntegratorStep reuses
+            // them for its lift-off check).
+            assert_eq!(fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 2), fmi2OK);
+            assert!(z[0] > 0.0 && z[1] > 0.0, "{z:?}");
             let (mut a, mut b) = (0, 0);
             assert_eq!(fmi2CompletedIntegratorStep(f.c, 1, &mut a, &mut b), fmi2OK);
             assert_eq!(

@@ -8,16 +8,12 @@ use std::sync::OnceLock;
 use fmi::traits::FmiImport;
 use origami_robot::master::{self, Fmu, Interface, RunOptions, Scenario, Signal, VarType};
 
+mod common;
+
 /// Pack the FMU once per test process into its own folder and load it.
 fn fmu_path() -> &'static PathBuf {
     static P: OnceLock<PathBuf> = OnceLock::new();
-    P.get_or_init(|| {
-        let dir = origami_robot::packaging::default_fmu_dir()
-            .expect("target dir")
-            .with_file_name("fmu-master-test");
-        origami_robot::packaging::build_fmu::<origami_robot::robot_fmu::RobotFmu>(&dir)
-            .unwrap_or_else(|e| panic!("{e}"))
-    })
+    P.get_or_init(|| common::packed::pack("fmu-master-test"))
 }
 
 fn fmu() -> &'static Fmu {
@@ -35,16 +31,7 @@ fn scenario(body: &str) -> Scenario {
 }
 
 fn run(sc: &Scenario, interface: Interface) -> master::Run {
-    let r = master::run(
-        fmu(),
-        sc,
-        RunOptions {
-            interface,
-            ..RunOptions::default()
-        },
-    );
-    assert!(r.failed.is_none(), "{:?}", r.failed);
-    r
+    common::packed::run_ok(fmu(), sc, interface)
 }
 
 /// The largest difference of one recorded column between two runs on the same output grid.

@@ -5,7 +5,7 @@ use origami_robot::fmi2::guid::{guid_attribute, guid_of_xml};
 use origami_robot::fmu::{Access, Defaults, FmuModel};
 use origami_robot::model::{idx, Robot, RobotParams, NX};
 use origami_robot::robot_fmu::GUID;
-use origami_robot::robot_fmu::{model_description_xml, RobotFmu, VARIABLES};
+use origami_robot::robot_fmu::{model_description_xml, FmuParams, RobotFmu, VARIABLES};
 
 const HOW: &str = "regenerate it with `UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test \
                    model_description`, rebuild, and commit modelDescription/*.xml";
@@ -139,7 +139,7 @@ fn starts_come_from_the_model_defaults() {
             if let Access::Param { get, .. } = v.access {
                 assert_eq!(
                     s.parse::<f64>().unwrap(),
-                    get(&RobotParams::default()),
+                    get(&FmuParams::default()),
                     "{}",
                     v.name
                 );

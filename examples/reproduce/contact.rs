@@ -9,13 +9,13 @@ use std::fmt::Write as _;
 use crate::sim::{ix, par_runs, Row, Run};
 use origami_robot::fmu::{Access, FmuModel};
 use origami_robot::master::Scenario;
-use origami_robot::model::{ContactForces, Inputs, Lagrange8, Robot, RobotParams};
+use origami_robot::model::{ContactForces, Inputs, Lagrange8, Robot};
 use origami_robot::plot::{self as svg, Panel, Series, BLUE, GREY, RED};
-use origami_robot::robot_fmu::RobotFmu;
+use origami_robot::robot_fmu::{FmuParams, RobotFmu};
 
 /// The model with a scenario's parameters (by their FMU names).
 pub fn robot_for(sc: &Scenario) -> Result<Robot, String> {
-    let mut p = RobotParams::default();
+    let mut p = FmuParams::default();
     for (name, value) in &sc.parameters {
         let v = RobotFmu::info()
             .variables
@@ -28,7 +28,7 @@ pub fn robot_for(sc: &Scenario) -> Result<Robot, String> {
             _ => return Err(format!("{name} is not a parameter")),
         }
     }
-    Robot::new(p).map_err(|e| format!("{e:?}"))
+    Robot::new(p.physics).map_err(|e| format!("{e:?}"))
 }
 
 /// The contact forces at every row of a run.

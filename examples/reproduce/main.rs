@@ -7,6 +7,7 @@
 //! cargo run --release --example reproduce -- quick      # shorter runs, coarser sweeps
 //! cargo run --release --example reproduce -- fig11 fig25 ...   # some figures
 //! cargo run --release --example reproduce -- calibrate  # the xi scan (through the FMU)
+//! cargo run --release --example reproduce -- map [quick] # the unknown parameters vs the claims
 //! ```
 //! Options: `--fmu PATH` (default target/fmu/OrigamiRobot.fmu), `--out DIR` (default
 //! docs/figures).
@@ -14,6 +15,7 @@ mod calibrate;
 mod contact;
 mod diag;
 mod figures;
+mod map;
 mod sim;
 
 use std::path::PathBuf;
@@ -63,6 +65,24 @@ fn real_main(args: &[String]) -> Result<(), String> {
         let sc = Scenario::load(&root().join("scenarios/calibration.toml"))?;
         let fmu = Fmu::load(&fmu_path)?;
         calibrate::probe(&fmu, &sc, v[0], v[1], v[2], v[3], v[4]);
+        return Ok(());
+    }
+    if targets[0] == "map" {
+        let quick = targets.iter().any(|t| t == "quick");
+        let fmu = Fmu::load(&fmu_path)?;
+        let load = |n: &str| Scenario::load(&root().join(format!("scenarios/{n}.toml")));
+        let bases = [load("calibration")?, load("fig23")?, load("fig25")?];
+        let (table, figure) = map::run(&fmu, &bases, quick)?;
+        println!("{table}");
+        std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+        let stem = if quick {
+            "parameter_map_quick"
+        } else {
+            "parameter_map"
+        };
+        std::fs::write(out.join(format!("{stem}.md")), &table).map_err(|e| e.to_string())?;
+        origami_robot::plot::save(&out.join(format!("{stem}.svg")), &figure)?;
+        println!("parameter map: {:.1} s", started.elapsed().as_secs_f64());
         return Ok(());
     }
     if targets.iter().any(|t| t == "calibrate") {

@@ -14,7 +14,8 @@ use super::instance::{FmiResult, Instance, Problem};
 use super::ops::{lookup, OK};
 use super::state::ModelState;
 use super::types::*;
-use crate::fmu::{Access, At, FmuModel};
+use super::watch::{self, Watch};
+use crate::fmu::{Access, At, FmuModel, Reaction};
 use crate::integrate::{Dopri5, EvalError, Failure, Options, Snapshot, System};
 use crate::model::ModelError;
 
@@ -38,10 +39,12 @@ pub struct CoSim {
     pub last_successful_time: f64,
     /// The FMU cannot go on (after a discarded step): fmi2Terminated.
     pub terminated: bool,
+    /// The event indicators along the solver's steps.
+    pub watch: Watch,
 }
 
 impl CoSim {
-    pub fn new(nx: usize, nu: usize) -> CoSim {
+    pub fn new(nx: usize, nu: usize, nz: usize) -> CoSim {
         CoSim {
             solver: Dopri5::new(nx, Options::default()),
             du: vec![0.0; nu],
@@ -52,6 +55,7 @@ impl CoSim {
             x_int: vec![0.0; nx],
             last_successful_time: 0.0,
             terminated: false,
+            watch: Watch::new(nx, nu, nz),
         }
     }
 
@@ -62,6 +66,7 @@ impl CoSim {
         self.fsal_valid = false;
         self.last_successful_time = 0.0;
         self.terminated = false;
+        self.watch.restart();
     }
 
     pub fn snapshot(&self) -> CsSnapshot {
@@ -83,6 +88,7 @@ impl CoSim {
         self.x_int.copy_from_slice(&s.x_int);
         self.last_successful_time = s.last_successful_time;
         self.terminated = s.terminated;
+        self.watch.restart();
     }
 }
 
@@ -191,10 +197,18 @@ impl<M: FmuModel> Instance<M> {
         if !self.cs.fsal_valid || ramped || self.cs.t_int < self.time {
             // Something was set (or the inputs ramp): start again from this point.
             self.cs.solver.restart();
+            self.cs.watch.restart();
             self.cs.t_int = self.time;
             self.cs.x_int.copy_from_slice(&self.x);
         }
         self.time = t_comm;
+        // A stop located in an earlier step, ahead of the time then: the run ends there.
+        if let Some((ts, m)) = self.cs.watch.pending_stop.take() {
+            if ts <= t_end {
+                return Err(self.stop_at(t_comm, h, ts, &m));
+            }
+            self.cs.watch.pending_stop = Some((ts, m));
+        }
         self.cs.u0.copy_from_slice(&self.u);
         // How far an internal step may go: to the end of a ramped step (the ramp is only
         // defined over it), else to the stopTime.
@@ -207,6 +221,7 @@ impl<M: FmuModel> Instance<M> {
         let nx = M::info().nx;
         let model = self.model.as_ref().expect("built above");
         let mut failure = None;
+        let mut stop: Option<(f64, String)> = None;
         // What sampled models reported (rare: allocated only then).
         let mut reports: Vec<String> = Vec::new();
         // A sample within SAME_INSTANT of the step's end belongs to the next step (taken at
@@ -228,8 +243,37 @@ impl<M: FmuModel> Instance<M> {
                     u: &mut self.cs.u_t,
                     disc: &self.disc,
                 };
-                while self.cs.t_int < target && !self.cs.solver.same_instant(self.cs.t_int, target)
-                {
+                let inputs = watch::Inputs {
+                    t0: t_comm,
+                    u0: &self.cs.u0,
+                    du: &self.cs.du,
+                    disc: &self.disc,
+                };
+                let watch = &mut self.cs.watch;
+                let mut crossing = None;
+                if watch.is_active() && !watch.valid {
+                    crossing = watch
+                        .start(model, &inputs, self.cs.t_int, &self.cs.x_int, &self.warned)
+                        .map_err(Problem::from)?;
+                }
+                loop {
+                    if let Some(c) = crossing.take() {
+                        match c.reaction {
+                            Reaction::None => {}
+                            Reaction::Warn(m) => {
+                                self.warned[c.indicator] = true;
+                                reports.push(m);
+                            }
+                            Reaction::Stop(m) if c.t <= target => stop = Some((c.t, m)),
+                            Reaction::Stop(m) => watch.pending_stop = Some((c.t, m)),
+                        }
+                    }
+                    if stop.is_some()
+                        || self.cs.t_int >= target
+                        || self.cs.solver.same_instant(self.cs.t_int, target)
+                    {
+                        break;
+                    }
                     let r = self.cs.solver.step(
                         &mut rhs,
                         &mut self.cs.t_int,
@@ -240,8 +284,22 @@ impl<M: FmuModel> Instance<M> {
                         failure = Some(f);
                         break;
                     }
+                    if watch.is_active() {
+                        let solver = &self.cs.solver;
+                        let dense = |t: f64, x: &mut [f64]| solver.dense(t, x);
+                        crossing = watch
+                            .step(
+                                model,
+                                &inputs,
+                                solver.dense_interval(),
+                                &self.cs.x_int,
+                                &dense,
+                                &self.warned,
+                            )
+                            .map_err(Problem::from)?;
+                    }
                 }
-                if failure.is_some() {
+                if failure.is_some() || stop.is_some() {
                     break;
                 }
                 if self.cs.t_int <= target || self.cs.solver.same_instant(target, self.cs.t_int) {
@@ -276,8 +334,14 @@ impl<M: FmuModel> Instance<M> {
                 break;
             }
         }
+        if !reports.is_empty() && (failure.is_some() || stop.is_some()) {
+            self.log(fmi2Status::fmi2Warning, &reports.join("; "));
+        }
         if let Some(f) = failure {
             return Err(self.step_failed(t_comm, h, f));
+        }
+        if let Some((ts, m)) = stop {
+            return Err(self.stop_at(t_comm, h, ts, &m));
         }
         self.time = t_end;
         ramp(&mut self.u, &self.cs.u0, &self.cs.du, t_end - t_comm);
@@ -292,6 +356,27 @@ impl<M: FmuModel> Instance<M> {
             self.log(fmi2Status::fmi2Warning, &reports.join("; "));
             Ok(fmi2Status::fmi2Warning)
         }
+    }
+
+    /// The model ended the run at `ts` (a located crossing): the FMU stays there, on the
+    /// solver's dense output, and the step is discarded.
+    fn stop_at(&mut self, t_comm: f64, h: f64, ts: f64, message: &str) -> Problem {
+        let ts = ts.max(t_comm);
+        if ts >= self.cs.t_int {
+            self.x.copy_from_slice(&self.cs.x_int);
+        } else {
+            self.cs.solver.dense(ts, &mut self.x);
+        }
+        self.time = ts;
+        ramp(&mut self.u, &self.cs.u0, &self.cs.du, ts - t_comm);
+        self.cs.last_successful_time = ts;
+        self.cs.terminated = true;
+        self.mode = ModelState::STEP_FAILED;
+        self.invalidate();
+        Problem::discard(format!(
+            "{message}; the step from t = {t_comm} over {h} s stopped at t = {ts} \
+             (fmi2LastSuccessfulTime)"
+        ))
     }
 
     /// The instance stays at the last point the solver accepted; the step is discarded.

@@ -553,6 +553,16 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
                         *enter = fmi2True;
                     }
                 }
+                // A negative event indicator: the model warns, or the run ends here.
+                let warned = inst.warned.iter().filter(|w| **w).count();
+                if let Some(message) = inst.check_indicators()? {
+                    inst.log(fmi2Status::fmi2Warning, &message);
+                    *terminate = fmi2True;
+                    return Ok(fmi2Status::fmi2Warning);
+                }
+                if inst.warned.iter().filter(|w| **w).count() > warned {
+                    return Ok(fmi2Status::fmi2Warning);
+                }
                 OK
             },
         )
@@ -611,14 +621,18 @@ pub unsafe fn get_event_indicators<M: FmuModel>(
             ALLOWED_GET_EVENT_INDICATORS,
             |inst| {
                 require(inst, Interface::ModelExchange)?;
-                slice_mut(eventIndicators, ni, "eventIndicators")?;
-                if ni == 0 {
-                    OK
-                } else {
-                    Err(Problem::error(format!(
-                        "asked for {ni} event indicators, the model has none"
-                    )))
+                let z = slice_mut(eventIndicators, ni, "eventIndicators")?;
+                let nz = M::info().event_indicators.len();
+                if ni != nz {
+                    return Err(Problem::error(format!(
+                        "asked for {ni} event indicators, the model has {nz} \
+                         (numberOfEventIndicators)"
+                    )));
                 }
+                if nz > 0 {
+                    inst.event_indicators(z)?;
+                }
+                OK
             },
         )
     }

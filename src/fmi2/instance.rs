@@ -5,7 +5,7 @@ use super::cosim::CoSim;
 use super::fmu_state::FmuState;
 use super::state::ModelState;
 use super::types::*;
-use crate::fmu::{At, Defaults, FmuModel};
+use crate::fmu::{At, Defaults, FmuModel, Reaction};
 use crate::model::ModelError;
 use std::ffi::CString;
 
@@ -228,6 +228,10 @@ pub struct Instance<M: FmuModel> {
     pub u_new: Vec<f64>,
     /// FMU states handed out and not yet freed (freed with the instance).
     pub fmu_states: Vec<*mut FmuState<M>>,
+    /// Event indicators at the last check (scratch, allocated once).
+    pub z: Vec<f64>,
+    /// Which indicators were already reported with a warning in this run.
+    pub warned: Vec<bool>,
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -270,12 +274,14 @@ impl<M: FmuModel> Instance<M> {
                 evaluations: 0,
                 output_evaluations: 0,
             },
-            cs: CoSim::new(info.nx, info.nu),
+            cs: CoSim::new(info.nx, info.nu, info.event_indicators.len()),
             seed_x: vec![0.0; info.nx],
             seed_u: vec![0.0; info.nu],
             x_new: vec![0.0; info.nx],
             u_new: vec![0.0; info.nu],
             fmu_states: Vec::new(),
+            z: vec![0.0; info.event_indicators.len()],
+            warned: vec![false; info.event_indicators.len()],
         })
     }
 
@@ -301,6 +307,7 @@ impl<M: FmuModel> Instance<M> {
         self.tolerance = None;
         self.stop_time = None;
         self.warned_past_stop = false;
+        self.warned.fill(false);
         self.cs.reset();
         self.invalidate();
     }
@@ -370,6 +377,75 @@ impl<M: FmuModel> Instance<M> {
             self.cache.outputs = Some(o);
         }
         Ok(self.cache.outputs.as_ref().expect("just computed"))
+    }
+
+    /// The event indicators at the current point (the costly outputs computed at most once).
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), Problem> {
+        self.derivatives()?;
+        let d = self.cache.derived.expect("set with the derivatives");
+        let model = self.model.as_ref().expect("built");
+        let at = At {
+            t: self.time,
+            x: &self.x,
+            u: &self.u,
+            disc: &self.disc,
+        };
+        let mut cached = self.cache.costly;
+        let mut costly = || match cached {
+            Some(c) => Ok(c),
+            None => {
+                let c = model.costly_outputs(&at, &d)?;
+                cached = Some(c);
+                Ok(c)
+            }
+        };
+        model.event_indicators(&at, &mut costly, z)?;
+        self.cache.costly = cached;
+        if let Some(i) = z.iter().position(|v| !v.is_finite()) {
+            return Err(Problem::discard(format!(
+                "event indicator {} is not finite ({}) at this state",
+                M::info().event_indicators[i].0,
+                z[i]
+            )));
+        }
+        Ok(())
+    }
+
+    /// After an accepted point: the model's reaction to negative event indicators. A warning
+    /// is logged once per run and indicator; a stop is returned (with its message) for the
+    /// caller to end the run.
+    pub fn check_indicators(&mut self) -> Result<Option<String>, Problem> {
+        if self.z.is_empty() {
+            return Ok(None);
+        }
+        let mut z = std::mem::take(&mut self.z);
+        let r = self.event_indicators(&mut z);
+        self.z = z;
+        r?;
+        let model = self.model.as_ref().expect("built");
+        let mut stop = None;
+        let mut warnings = Vec::new();
+        for (i, &zi) in self.z.iter().enumerate() {
+            if zi >= 0.0 {
+                continue;
+            }
+            match model.on_negative_indicator(i, self.time, zi) {
+                Reaction::None => {}
+                Reaction::Warn(m) => {
+                    if !self.warned[i] {
+                        self.warned[i] = true;
+                        warnings.push(m);
+                    }
+                }
+                Reaction::Stop(m) => {
+                    stop.get_or_insert(m);
+                }
+            }
+        }
+        for m in &warnings {
+            self.log(fmi2Status::fmi2Warning, m);
+        }
+        Ok(stop)
     }
 
     /// The costly outputs at the current point, computed at most once per change and only

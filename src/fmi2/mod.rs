@@ -13,6 +13,7 @@ mod ops;
 mod state;
 pub mod types;
 pub mod uri;
+mod watch;
 pub mod xml;
 
 pub use self::cosim::ATOL_PER_RTOL;

@@ -389,6 +389,16 @@ impl<M: FmuModel> Instance<M> {
                 info.nextEventTime = t;
             }
         }
+        // A state event (or any event) where an indicator is negative: warn or stop.
+        let warned = self.warned.iter().filter(|w| **w).count();
+        if let Some(message) = self.check_indicators()? {
+            self.log(fmi2Status::fmi2Warning, &message);
+            info.terminateSimulation = fmi2True;
+            status = fmi2Status::fmi2Warning;
+        }
+        if self.warned.iter().filter(|w| **w).count() > warned {
+            status = fmi2Status::fmi2Warning;
+        }
         Ok(status)
     }
 

@@ -72,19 +72,21 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
          description=\"{desc}\"\n  author=\"{author}\"\n  version=\"{ver}\"\n  \
          copyright=\"{copyright}\"\n  license=\"{license}\"\n  \
          generationTool=\"origami_robot {ver}\"\n  generationDateAndTime=\"{date}\"\n  \
-         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">\n",
+         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"{nz}\">\n",
         desc = xml_escape(info.description),
         author = xml_escape(info.author),
         copyright = xml_escape(info.copyright),
         license = xml_escape(info.license),
         date = info.generation_date,
         ver = env!("CARGO_PKG_VERSION"),
+        nz = info.event_indicators.len(),
     );
     let _ = write!(
         o,
         "  <ModelExchange\n    modelIdentifier=\"{id}\"\n    \
          completedIntegratorStepNotNeeded=\"{}\"\n    {CAPABILITIES}/>\n",
-        info.nd == 0
+        // Sampled models and models that check their event indicators need the call.
+        info.nd == 0 && info.event_indicators.is_empty()
     );
     let _ = write!(
         o,

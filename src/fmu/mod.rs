@@ -9,5 +9,5 @@ pub use self::docs::{documentation_html, variables_markdown};
 pub use self::structure::{dependencies, DependencyTable};
 pub use self::table::{
     real_text, unit, Access, At, Causality, DefaultExperiment, Defaults, Enumeration, FmuModel,
-    Initial, ModelInfo, StructureSample, Unit, Variability, Variable,
+    Initial, ModelInfo, Reaction, StructureSample, Unit, Variability, Variable,
 };

@@ -73,6 +73,33 @@ pub trait FmuModel: Sized + Clone + 'static {
     fn event_update(&self, _at: &At, _disc: &mut [f64]) -> Result<Option<String>, ModelError> {
         Ok(None)
     }
+
+    /// The event indicators at a point (one per [`ModelInfo::event_indicators`]). `costly`
+    /// gives the costly outputs there, computed at most once per point by the caller.
+    fn event_indicators(
+        &self,
+        _at: &At,
+        _costly: &mut dyn FnMut() -> Result<Self::Costly, ModelError>,
+        _z: &mut [f64],
+    ) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// What the FMU does when event indicator `i` is negative at an accepted point (time `t`,
+    /// value `z`): nothing, a warning (logged once per run and indicator) or the end of the
+    /// run (fmi2Discard in Co-Simulation at the located crossing, terminateSimulation in
+    /// Model Exchange).
+    fn on_negative_indicator(&self, _i: usize, _t: f64, _z: f64) -> Reaction {
+        Reaction::None
+    }
+}
+
+/// A model's reaction to a negative event indicator (see [`FmuModel::on_negative_indicator`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Reaction {
+    None,
+    Warn(String),
+    Stop(String),
 }
 
 /// One parameter set and points for the structural analysis.
@@ -307,6 +334,8 @@ pub struct ModelInfo<M: FmuModel> {
     pub nx: usize,
     pub nu: usize,
     pub nd: usize,
+    /// Event indicators (name, meaning): state events the importer should locate.
+    pub event_indicators: &'static [(&'static str, &'static str)],
     pub variables: &'static [Variable<M>],
     pub units: &'static [Unit],
     pub enumerations: &'static [Enumeration],

@@ -387,6 +387,7 @@ static INFO: ModelInfo<HeaterFmu> = ModelInfo {
     nx: NX,
     nu: NU,
     nd: 0,
+    event_indicators: &[],
     variables: VARIABLES,
     units: UNITS,
     enumerations: ENUMERATIONS,

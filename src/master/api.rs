@@ -85,6 +85,7 @@ api_table! {
     set_real_input_derivatives = "fmi2SetRealInputDerivatives":
         fn(Component, *const c_uint, usize, *const c_int, *const f64) -> Status;
     do_step = "fmi2DoStep": fn(Component, f64, f64, c_int) -> Status;
+    get_real_status = "fmi2GetRealStatus": fn(Component, c_int, *mut f64) -> Status;
     get_directional_derivative = "fmi2GetDirectionalDerivative":
         fn(Component, *const c_uint, usize, *const c_uint, usize, *const f64, *mut f64) -> Status;
 }
@@ -127,6 +128,7 @@ macro_rules! fmi2_api {
             get_event_indicators: f!(fmi2GetEventIndicators),
             set_real_input_derivatives: f!(fmi2SetRealInputDerivatives),
             do_step: f!(fmi2DoStep),
+            get_real_status: f!(fmi2GetRealStatus),
             get_directional_derivative: f!(fmi2GetDirectionalDerivative),
         }
     }};

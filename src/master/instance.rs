@@ -20,6 +20,8 @@ pub struct CallError {
     pub call: &'static str,
     pub status: Status,
     pub instance: String,
+    /// The last message the FMU logged with fmi2Warning or worse, if any.
+    pub message: Option<String>,
 }
 
 impl CallError {
@@ -43,7 +45,11 @@ impl std::fmt::Display for CallError {
                 self.instance,
                 self.call,
                 status_name(self.status)
-            )
+            )?;
+            if let Some(m) = &self.message {
+                write!(f, " ({m})")?;
+            }
+            Ok(())
         }
     }
 }
@@ -65,6 +71,19 @@ unsafe fn text<'a>(p: *const c_char) -> std::borrow::Cow<'a, str> {
     }
 }
 
+/// What an instance's logger keeps: whether to print messages below fmi2Warning, and the
+/// messages of fmi2Warning and worse (the first [`KEPT_MESSAGES`]).
+pub struct Log {
+    verbose: bool,
+    messages: std::cell::RefCell<Vec<(Status, String)>>,
+    /// Messages of fmi2Warning and worse so far, and the latest of them.
+    count: std::cell::Cell<usize>,
+    last: std::cell::RefCell<String>,
+}
+
+/// Messages kept per instance (a run that warns at every step keeps the first ones).
+pub const KEPT_MESSAGES: usize = 100;
+
 unsafe extern "C" fn logger(
     env: *mut c_void,
     instance: *const c_char,
@@ -73,9 +92,11 @@ unsafe extern "C" fn logger(
     message: *const c_char,
     arg1: *const c_char,
 ) {
-    // The environment is the instance's verbosity flag (see `callbacks`).
-    let verbose = !env.is_null() && *(env as *const bool);
-    if status < WARNING && !verbose {
+    // The environment is the instance's log (see `callbacks`).
+    let Some(log) = (env as *const Log).as_ref() else {
+        return;
+    };
+    if status < WARNING && !log.verbose {
         return;
     }
     const SAME_REGISTERS: bool = cfg!(all(
@@ -95,6 +116,18 @@ unsafe extern "C" fn logger(
         text(category),
         msg
     );
+    if status >= WARNING {
+        log.count.set(log.count.get() + 1);
+        if let Ok(mut last) = log.last.try_borrow_mut() {
+            last.clear();
+            last.push_str(&msg);
+        }
+        if let Ok(mut m) = log.messages.try_borrow_mut() {
+            if m.len() < KEPT_MESSAGES {
+                m.push((status, msg.into_owned()));
+            }
+        }
+    }
 }
 
 unsafe extern "C" fn allocate_memory(n: usize, size: usize) -> *mut c_void {
@@ -114,9 +147,8 @@ type Logger6 = unsafe extern "C" fn(
     *const c_char,
 );
 
-/// The callbacks of one instance; `verbose` (which must outlive the instance) says whether
-/// messages below fmi2Warning are printed.
-fn callbacks(verbose: &bool) -> Box<fmi2CallbackFunctions> {
+/// The callbacks of one instance, logging into `log` (which must outlive the instance).
+fn callbacks(log: &Log) -> Box<fmi2CallbackFunctions> {
     // SAFETY: see the module documentation: the FMU calls it as a variadic function and the
     // arguments it reads arrive in the same registers.
     let logger: fmi2CallbackLogger = Some(unsafe {
@@ -127,7 +159,7 @@ fn callbacks(verbose: &bool) -> Box<fmi2CallbackFunctions> {
         allocateMemory: Some(allocate_memory),
         freeMemory: Some(free_memory),
         stepFinished: None,
-        componentEnvironment: verbose as *const bool as *mut c_void,
+        componentEnvironment: log as *const Log as *mut c_void,
     })
 }
 
@@ -140,17 +172,18 @@ pub struct Instance<'a> {
     /// Calls that returned fmi2Warning.
     warnings: std::cell::Cell<usize>,
     _callbacks: Box<fmi2CallbackFunctions>,
-    _verbose: Box<bool>,
+    log: Box<Log>,
 }
 
 macro_rules! call {
     ($self:ident, $f:ident, $name:literal $(, $arg:expr)*) => {{
-        let f = $self.api.$f.ok_or_else(|| $self.error($name, -1))?;
+        let f = $self.api.$f.ok_or_else(|| $self.error($name, -1, usize::MAX))?;
+        let logged = $self.log.count.get();
         // SAFETY: the instance is live; the arguments follow the standard's contract
         // (pointers valid for the lengths passed).
         let st = unsafe { f($self.c $(, $arg)*) };
         if !(0..=WARNING).contains(&st) {
-            Err($self.error($name, st))
+            Err($self.error($name, st, logged))
         } else {
             if st == WARNING {
                 $self.warnings.set($self.warnings.get() + 1);
@@ -186,8 +219,13 @@ impl<'a> Instance<'a> {
             .ok_or("the FMU binary does not export fmi2Instantiate")?;
         let name_c = CString::new(name).map_err(|_| "an instance name has no NUL byte")?;
         let guid = CString::new(md.guid.as_str()).map_err(|_| "the GUID holds a NUL byte")?;
-        let verbose = Box::new(verbose);
-        let cb = callbacks(&verbose);
+        let log = Box::new(Log {
+            verbose,
+            messages: Default::default(),
+            count: Default::default(),
+            last: Default::default(),
+        });
+        let cb = callbacks(&log);
         // SAFETY: every pointer is valid for the call; the callbacks live as long as the
         // instance (FMI 2.0 lets the FMU keep the pointer).
         let c = unsafe {
@@ -215,7 +253,7 @@ impl<'a> Instance<'a> {
             interface,
             warnings: std::cell::Cell::new(0),
             _callbacks: cb,
-            _verbose: verbose,
+            log,
         })
     }
 
@@ -224,12 +262,21 @@ impl<'a> Instance<'a> {
         self.warnings.get()
     }
 
-    fn error(&self, call: &'static str, status: Status) -> CallError {
+    /// The error of `call`, with the FMU's latest message if it logged one during the call
+    /// (after `logged` messages).
+    fn error(&self, call: &'static str, status: Status, logged: usize) -> CallError {
         CallError {
             call,
             status,
             instance: self.name.clone(),
+            message: (self.log.count.get() > logged).then(|| self.log.last.borrow().clone()),
         }
+    }
+
+    /// The messages the FMU logged with fmi2Warning or worse so far (the first
+    /// [`KEPT_MESSAGES`]).
+    pub fn messages(&self) -> Vec<(Status, String)> {
+        self.log.messages.borrow().clone()
     }
 
     pub fn setup_experiment(
@@ -479,6 +526,19 @@ impl<'a> Instance<'a> {
 
     pub fn do_step(&self, t: f64, h: f64) -> Result<(), CallError> {
         call!(self, do_step, "fmi2DoStep", t, h, 1)
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime): where a discarded fmi2DoStep stopped.
+    pub fn last_successful_time(&self) -> Result<f64, CallError> {
+        let mut t = f64::NAN;
+        call!(
+            self,
+            get_real_status,
+            "fmi2GetRealStatus",
+            crate::fmi2::types::fmi2LastSuccessfulTime as c_int,
+            &mut t
+        )?;
+        Ok(t)
     }
 
     /// fmi2SetRealInputDerivatives of order 1.

@@ -7,6 +7,12 @@
 //! (an FMU's nextEventTime), where it handles the event on every FMU (fmi2EnterEventMode,
 //! fmi2NewDiscreteStates until settled, fmi2EnterContinuousTimeMode) and restarts.
 //! Instants a few ulps apart are the same instant (no sliver steps).
+//!
+//! State events: after every accepted step the event indicators of every FMU are read
+//! before fmi2CompletedIntegratorStep; where one changed sign, the first crossing is
+//! located by bisection on the integrator's dense output, the system is set there and the
+//! event is handled as above. An FMU that asks to terminate (terminateSimulation) ends the
+//! run where it asked, with its message ([`MeSim::stopped`]).
 use std::ops::Range;
 
 use super::system::{Failure, Node, System};
@@ -19,6 +25,45 @@ struct Eval<'x, 'a> {
     sys: &'x mut System<'a>,
     slices: &'x Slices,
     step_event: &'x mut bool,
+    /// An FMU asked to terminate after the step.
+    terminate: &'x mut Option<String>,
+    watch: &'x mut Indicators,
+}
+
+/// The event indicators of the FMUs that have them, all in one vector.
+struct Indicators {
+    /// FMU node and its slice of `z`.
+    slices: Slices,
+    /// At the last accepted point (or event), and at the point being checked.
+    prev: Vec<f64>,
+    z: Vec<f64>,
+    /// `z` changed sign against `prev` at the end of the last step.
+    crossed: bool,
+}
+
+impl Indicators {
+    fn read(&mut self, sys: &System) -> Result<(), Failure> {
+        for (node, r) in &self.slices {
+            if let Some(i) = sys.fmu(*node) {
+                i.get_event_indicators(&mut self.z[r.clone()])?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether some indicator has another sign in `z` than in `prev` (FMI 2.0: z > 0
+    /// against z <= 0).
+    fn changed(&self) -> bool {
+        self.prev
+            .iter()
+            .zip(&self.z)
+            .any(|(a, b)| (*a > 0.0) != (*b > 0.0))
+    }
+
+    /// The current `z` becomes the memory.
+    fn accept(&mut self) {
+        self.prev.copy_from_slice(&self.z);
+    }
 }
 
 fn eval_error(f: Failure) -> EvalError {
@@ -64,17 +109,37 @@ impl integrate::System for Eval<'_, '_> {
     }
 
     fn accepted(&mut self, _t: f64, _x: &[f64]) -> Result<(), EvalError> {
+        // The FMUs were last evaluated at the accepted point.
+        if !self.watch.slices.is_empty() {
+            self.watch.read(self.sys).map_err(eval_error)?;
+            self.watch.crossed = self.watch.changed();
+            if self.watch.crossed {
+                // The step is completed at the located event instead.
+                return Ok(());
+            }
+            self.watch.accept();
+        }
         for i in self.sys.fmus() {
             let (event, stop) = i
                 .completed_integrator_step()
                 .map_err(|e| EvalError::Fatal(e.to_string()))?;
-            if stop {
-                return Err(EvalError::Fatal(format!("{} asked to terminate", i.name)));
+            if stop && self.terminate.is_none() {
+                *self.terminate = Some(termination(i));
             }
             *self.step_event |= event;
         }
         Ok(())
     }
+}
+
+/// Why an FMU asked to terminate: its latest warning or error message, if it logged one.
+fn termination(i: &super::instance::Instance) -> String {
+    let why = i.messages().last().map(|m| m.1.clone());
+    format!(
+        "{} asked to terminate{}",
+        i.name,
+        why.map_or(String::new(), |m| format!(": {m}"))
+    )
 }
 
 /// Initialize every FMU of `sys` together: setup, signals at t0, initialization mode with
@@ -110,8 +175,13 @@ pub struct MeSim<'a> {
     breakpoints: Vec<f64>,
     next_breakpoint: usize,
     time_event: Option<f64>,
-    /// Events handled (time and step events).
+    /// Events handled (time, state and step events).
     pub events: usize,
+    /// State events located.
+    pub state_events: usize,
+    watch: Indicators,
+    /// The run ended early because an FMU asked to terminate: time and message.
+    pub stopped: Option<(f64, String)>,
 }
 
 impl<'a> MeSim<'a> {
@@ -126,13 +196,15 @@ impl<'a> MeSim<'a> {
                 n += nx;
             }
         }
-        for i in sys.fmus().filter(|i| i.md.n_event_indicators > 0) {
-            // Said once per run, never silently: state events are not located.
-            eprintln!(
-                "warning: {} has {} event indicators; this master does not locate state events \
-                 (only time events and the events the FMU asks for after a step)",
-                i.name, i.md.n_event_indicators
-            );
+        let mut z_slices = Vec::new();
+        let mut nz = 0;
+        for (k, node) in sys.nodes.iter().enumerate() {
+            if let Node::Fmu(i) = node {
+                if i.md.n_event_indicators > 0 {
+                    z_slices.push((k, nz..nz + i.md.n_event_indicators));
+                    nz += i.md.n_event_indicators;
+                }
+            }
         }
         let breakpoints = sys.breakpoints(t0, stop);
         let mut sim = MeSim {
@@ -146,10 +218,22 @@ impl<'a> MeSim<'a> {
             next_breakpoint: 0,
             time_event: None,
             events: 0,
+            state_events: 0,
+            watch: Indicators {
+                slices: z_slices,
+                prev: vec![0.0; nz],
+                z: vec![0.0; nz],
+                crossed: false,
+            },
+            stopped: None,
         };
         sim.settle_events(false)?;
         sim.read_states()?;
         sim.refresh().map_err(|e| format!("at t = {t0}: {e}"))?;
+        sim.watch
+            .read(&sim.sys)
+            .map_err(|e| format!("at t = {t0}: {e}"))?;
+        sim.watch.accept();
         Ok(sim)
     }
 
@@ -173,7 +257,8 @@ impl<'a> MeSim<'a> {
             }
             let info = i.event_iteration()?;
             if info.terminateSimulation != 0 {
-                return Err(format!("{} asked to terminate at t = {}", i.name, self.t));
+                self.stopped = Some((self.t, termination(i)));
+                return Ok(());
             }
             states_changed |= info.valuesOfContinuousStatesChanged != 0;
             if info.nextEventTimeDefined != 0 {
@@ -186,6 +271,48 @@ impl<'a> MeSim<'a> {
             self.read_states()?;
         }
         self.ig.restart();
+        Ok(())
+    }
+
+    /// A sign change of an event indicator within the last step: the first crossing located
+    /// by bisection on the dense output (to the resolution of time), the system set just
+    /// past it (where the indicator has its new sign) and the event handled there.
+    fn state_event(&mut self) -> Result<(), String> {
+        let (mut lo, mut hi) = self.ig.dense_interval();
+        let mut x = self.x.clone();
+        let at = |t: f64| format!("locating a state event at t = {t}");
+        while hi - lo > 1e-13 * hi.abs().max(1.0) {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            self.ig.dense(mid, &mut x);
+            evaluate(&mut self.sys, &self.slices, mid, &x, &mut self.dx)
+                .and_then(|_| self.watch.read(&self.sys))
+                .map_err(|e| format!("{}: {e}", at(mid)))?;
+            if self.watch.changed() {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        if hi < self.t {
+            self.ig.dense(hi, &mut self.x);
+            self.t = hi;
+        }
+        self.refresh().map_err(|e| format!("{}: {e}", at(hi)))?;
+        self.state_events += 1;
+        self.events += 1;
+        self.settle_events(true)?;
+        if self.stopped.is_some() {
+            return Ok(());
+        }
+        self.refresh()
+            .map_err(|e| format!("at t = {}: {e}", self.t))?;
+        self.watch
+            .read(&self.sys)
+            .map_err(|e| format!("at t = {}: {e}", self.t))?;
+        self.watch.accept();
         Ok(())
     }
 
@@ -217,7 +344,7 @@ impl<'a> MeSim<'a> {
     /// Integrate to `t_end`, stopping at breakpoints and events on the way; afterwards the
     /// FMUs are evaluated at the final point.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), String> {
-        while self.t < t_end {
+        while self.t < t_end && self.stopped.is_none() {
             while self
                 .breakpoints
                 .get(self.next_breakpoint)
@@ -235,14 +362,26 @@ impl<'a> MeSim<'a> {
                 target = e.max(self.t);
             }
             let mut step_event = false;
+            let mut terminate = None;
             let mut ev = Eval {
                 sys: &mut self.sys,
                 slices: &self.slices,
                 step_event: &mut step_event,
+                terminate: &mut terminate,
+                watch: &mut self.watch,
             };
             self.ig
                 .step(&mut ev, &mut self.t, &mut self.x, target)
                 .map_err(|e| e.to_string())?;
+            if self.watch.crossed {
+                self.watch.crossed = false;
+                self.state_event()?;
+                continue;
+            }
+            if let Some(m) = terminate {
+                self.stopped = Some((self.t, m));
+                break;
+            }
             // At a signal's corner the step ends; the derivative kept for the next step was
             // evaluated there with the signal's value from the corner on, so no restart.
             let timed = self.t >= target && te.is_some_and(|e| e <= target);
@@ -252,6 +391,10 @@ impl<'a> MeSim<'a> {
                 self.settle_events(true)?;
                 self.events += 1;
             }
+        }
+        if self.stopped.is_some() {
+            // The FMU that asked to terminate stays where it asked (in Event Mode).
+            return Ok(());
         }
         self.refresh()
             .map_err(|e| format!("at t = {}: {e}", self.t))

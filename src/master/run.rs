@@ -138,8 +138,13 @@ pub struct Run {
     pub stats: Stats,
     /// fmi2DoStep calls (Co-Simulation).
     pub do_steps: usize,
-    /// The run stopped early (time, reason).
+    /// The run failed (time, reason).
     pub failed: Option<(f64, String)>,
+    /// The run ended early because an FMU asked it to (time, message), e.g. a wheel lifting
+    /// off with `lift_off = stop`; the trajectory ends there.
+    pub stopped: Option<(f64, String)>,
+    /// What the FMUs logged with fmi2Warning or worse (instance, message), in order.
+    pub messages: Vec<(String, String)>,
     pub wall: Duration,
 }
 
@@ -212,6 +217,13 @@ pub fn run(fmu: &Fmu, sc: &Scenario, opts: RunOptions) -> Run {
     }
     out.wall = wall.elapsed();
     out
+}
+
+/// The messages every FMU of `sys` logged with fmi2Warning or worse.
+fn messages(sys: &super::system::System) -> Vec<(String, String)> {
+    sys.fmus()
+        .flat_map(|i| i.messages().into_iter().map(|m| (i.name.clone(), m.1)))
+        .collect()
 }
 
 fn options(sc: &Scenario, opts: &RunOptions) -> Options {
@@ -307,6 +319,10 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
         let result = (|| -> Result<(), String> {
             for &t in &plan.times {
                 sim.advance_to(t, h)?;
+                if let Some((ts, _)) = sim.stopped {
+                    rec.sample(&mut sim.sys, ts)?;
+                    break;
+                }
                 if sec.peek().is_some_and(|s| same_time(s.0, t)) {
                     let full = sec.next().is_some_and(|s| s.1);
                     let x = states
@@ -327,6 +343,8 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
         })();
         out.do_steps = sim.steps;
         out.trajectory = std::mem::take(&mut rec.trajectory);
+        out.stopped = sim.stopped.clone();
+        out.messages = messages(&sim.sys);
         result?;
         for i in sim.sys.fmus() {
             i.terminate().map_err(|e| e.to_string())?;
@@ -351,6 +369,10 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
     let result = (|| -> Result<(), String> {
         for &t in &plan.times {
             sim.advance_to(t)?;
+            if sim.stopped.is_some() {
+                rec.sample(&mut sim.sys, sim.t)?;
+                break;
+            }
             if let Some(tw) = twin.as_mut().filter(|_| twin_started) {
                 tw.advance_to(t)
                     .map_err(|e| format!("the Lyapunov twin: {e}"))?;
@@ -399,6 +421,8 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
         Ok(())
     })();
     out.stats = sim.stats();
+    out.stopped = sim.stopped.clone();
+    out.messages = messages(&sim.sys);
     if lyap_time > 0.0 {
         out.lyapunov = Some(lyap_sum / lyap_time);
     }

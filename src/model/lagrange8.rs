@@ -90,7 +90,7 @@ impl<'a> Lagrange8<'a> {
         let rb = self.robot;
         let p = rb.params();
         let d = p.chassis.d;
-        let e: Vec<Dual<S, Real>> = (0..9).map(|i| Dual::new(q[i], qd[i])).collect();
+        let e: [Dual<S, Real>; 9] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
         let qp = mat_mul(&rot_z(e[2]), &roll_paper(e[3]));
         let qa = mat_mul(&qp, &rot_y(e[6]));
         let qb = mat_mul(&qp, &rot_y(e[7]));
@@ -98,9 +98,9 @@ impl<'a> Lagrange8<'a> {
         let h = [e[0], e[1], e[8]];
         let col = |m: &M3<Dual<S, Real>>, j: usize| [m[0][j], m[1][j], m[2][j]];
         let (ey, ez) = (col(&qp, 1), col(&qp, 2));
-        let g: Vec<Dual<S, Real>> = (0..3).map(|k| h[k] + rbar * ez[k]).collect();
-        let ga: Vec<Dual<S, Real>> = (0..3).map(|k| g[k] + ey[k] * d).collect();
-        let gb: Vec<Dual<S, Real>> = (0..3).map(|k| g[k] - ey[k] * d).collect();
+        let g: [Dual<S, Real>; 3] = std::array::from_fn(|k| h[k] + rbar * ez[k]);
+        let ga: [Dual<S, Real>; 3] = std::array::from_fn(|k| g[k] + ey[k] * d);
+        let gb: [Dual<S, Real>; 3] = std::array::from_fn(|k| g[k] - ey[k] * d);
         let speed2 = |v: &[Dual<S, Real>]| v.iter().fold(S::zero(), |acc, c| acc + c.eps * c.eps);
         // Body angular velocity: vee(Q^T Qdot).
         let omega = |m: &M3<Dual<S, Real>>| {

@@ -2,7 +2,7 @@
 //! [`crate::model`], with the one variable table in [`variables`].
 pub mod variables;
 
-use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, StructureSample};
+use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, Reaction, StructureSample};
 use crate::model::params_check::temperature_input;
 use crate::model::{
     idx, ContactForces, Derived, Inputs, Lagrange8, ModelError, Outputs, Real, Robot, RobotParams,
@@ -10,7 +10,7 @@ use crate::model::{
 };
 use num_dual::Dual64;
 
-pub use self::variables::{DRIVE_MODES, VARIABLES};
+pub use self::variables::{DRIVE_MODES, LIFT_OFF, VARIABLES};
 
 /// The model identifier (name of the shared library and of the FMU).
 pub const MODEL_IDENTIFIER: &str = "OrigamiRobot";
@@ -18,11 +18,41 @@ pub const MODEL_IDENTIFIER: &str = "OrigamiRobot";
 /// Number of inputs (the fields of [`Inputs`]).
 pub const NU: usize = 7;
 
+/// What the FMU does when a wheel would lift off: the model's contact is bilateral (the
+/// wheels never leave the floor), so after a normal force turns negative its states are no
+/// longer the real robot's (docs/MODEL.md §6b).
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub enum LiftOff {
+    Ignore = 1,
+    #[default]
+    Warn = 2,
+    Stop = 3,
+}
+
+impl LiftOff {
+    pub fn from_int(v: i32) -> Option<LiftOff> {
+        [LiftOff::Ignore, LiftOff::Warn, LiftOff::Stop]
+            .into_iter()
+            .find(|l| *l as i32 == v)
+    }
+}
+
+/// The FMU's parameters: the physics and how the FMU treats a loss of contact.
+#[derive(Clone, Copy, PartialEq, Debug, Default)]
+pub struct FmuParams {
+    pub physics: RobotParams,
+    pub lift_off: LiftOff,
+}
+
 /// The robot model as an FMU model.
 #[derive(Clone, Copy)]
 pub struct RobotFmu {
     pub robot: Robot,
+    pub lift_off: LiftOff,
 }
+
+/// Names of the wheels, in the order of the event indicators.
+const WHEELS: [&str; 2] = ["A", "B"];
 
 /// The input `i` of `u` (order of the `Inputs` fields: T_A, T_B, tau_A, tau_B, F_A, F_B, v_ref).
 pub fn input_ref<S>(u: &Inputs<S>, i: usize) -> &S {
@@ -207,6 +237,16 @@ static INFO: ModelInfo<RobotFmu> = ModelInfo {
     nx: NX,
     nu: NU,
     nd: 0,
+    event_indicators: &[
+        (
+            "N_A",
+            "Normal force on wheel A [N]: negative when the floor would pull it down",
+        ),
+        (
+            "N_B",
+            "Normal force on wheel B [N]: negative when the floor would pull it down",
+        ),
+    ],
     variables: VARIABLES,
     units: variables::UNITS,
     enumerations: variables::ENUMERATIONS,
@@ -219,7 +259,7 @@ static INFO: ModelInfo<RobotFmu> = ModelInfo {
 };
 
 impl FmuModel for RobotFmu {
-    type Params = RobotParams;
+    type Params = FmuParams;
     type Derived = Derived<Real>;
     type Outputs = Outputs<Real>;
     type DualPoint = DualPoint;
@@ -229,9 +269,10 @@ impl FmuModel for RobotFmu {
         &INFO
     }
 
-    fn build(p: &RobotParams) -> Result<Self, ModelError> {
+    fn build(p: &FmuParams) -> Result<Self, ModelError> {
         Ok(RobotFmu {
-            robot: Robot::new(*p)?,
+            robot: Robot::new(p.physics)?,
+            lift_off: p.lift_off,
         })
     }
 
@@ -294,15 +335,51 @@ impl FmuModel for RobotFmu {
         point.dx[i].eps
     }
 
+    /// N_A and N_B (constant 1 with `lift_off = ignore`, so that nothing is computed).
+    fn event_indicators(
+        &self,
+        _at: &At,
+        costly: &mut dyn FnMut() -> Result<ContactForces<Real>, ModelError>,
+        z: &mut [f64],
+    ) -> Result<(), ModelError> {
+        if self.lift_off == LiftOff::Ignore {
+            z.fill(1.0);
+        } else {
+            let c = costly()?;
+            z.copy_from_slice(&[c.n_a, c.n_b]);
+        }
+        Ok(())
+    }
+
+    fn on_negative_indicator(&self, i: usize, t: f64, z: f64) -> Reaction {
+        let w = WHEELS[i];
+        match self.lift_off {
+            LiftOff::Ignore => Reaction::None,
+            LiftOff::Warn => Reaction::Warn(format!(
+                "wheel {w} would lift off at t = {t} s (N_{w} = {z:.3e} N < 0): the model keeps \
+                 the wheels on the floor (bilateral contact), so from here on its states are \
+                 not the real robot's; set lift_off = stop to end runs there"
+            )),
+            LiftOff::Stop => Reaction::Stop(format!(
+                "wheel {w} lifts off at t = {t} s (N_{w} crosses 0): the run ends here \
+                 (lift_off = stop)"
+            )),
+        }
+    }
+
     fn structure_samples() -> Result<Vec<StructureSample<Self>>, ModelError> {
         use crate::model::DriveMode;
         let mut out = Vec::new();
         for (mode, seed) in [(DriveMode::Torque, 11u64), (DriveMode::Speed, 23u64)] {
-            let params = RobotParams {
+            let physics = RobotParams {
                 drive_mode: mode,
                 ..RobotParams::default()
             };
-            let robot = Robot::new(params)?;
+            let params = FmuParams {
+                physics,
+                ..FmuParams::default()
+            };
+            let robot = Robot::new(physics)?;
             let points = sample_points(&robot, 12, seed)
                 .into_iter()
                 .map(|(x, u)| {

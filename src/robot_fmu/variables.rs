@@ -2,10 +2,10 @@
 //! [`VARIABLES`]: value references (the position in the table), get/set dispatch in the FMI
 //! layers, the model descriptions (including `derivative=` indices and `ModelStructure`) and
 //! the documentation. Start values are never written here: they are read from
-//! [`RobotParams::default`], [`Robot::default_state`] and [`Inputs::default`].
-use super::{contact_dual, DualPoint, RobotFmu};
+//! [`crate::model::RobotParams::default`], [`Robot::default_state`] and [`Inputs::default`].
+use super::{contact_dual, DualPoint, FmuParams, LiftOff, RobotFmu};
 use crate::fmu::{unit, Access, Enumeration, Unit, Variable};
-use crate::model::{idx, DriveMode, Outputs, Real, Robot, RobotParams};
+use crate::model::{idx, DriveMode, Outputs, Real, Robot};
 
 type V = Variable<RobotFmu>;
 
@@ -23,11 +23,38 @@ pub const DRIVE_MODES: &[(i32, &str, &str)] = &[
     ),
 ];
 
-pub static ENUMERATIONS: &[Enumeration] = &[Enumeration {
-    name: "DriveMode",
-    description: "How the wheels are driven",
-    items: DRIVE_MODES,
-}];
+/// Items of the `LiftOff` enumeration type.
+pub const LIFT_OFF: &[(i32, &str, &str)] = &[
+    (
+        LiftOff::Ignore as i32,
+        "ignore",
+        "No check: the event indicators are constant 1 and cost nothing",
+    ),
+    (
+        LiftOff::Warn as i32,
+        "warn",
+        "A warning, once per run and wheel, the first time its normal force is negative",
+    ),
+    (
+        LiftOff::Stop as i32,
+        "stop",
+        "The run ends where a normal force crosses zero (fmi2Discard in Co-Simulation, \
+         terminateSimulation in Model Exchange)",
+    ),
+];
+
+pub static ENUMERATIONS: &[Enumeration] = &[
+    Enumeration {
+        name: "DriveMode",
+        description: "How the wheels are driven",
+        items: DRIVE_MODES,
+    },
+    Enumeration {
+        name: "LiftOff",
+        description: "What the FMU does when the floor would have to pull a wheel down",
+        items: LIFT_OFF,
+    },
+];
 
 pub static UNITS: &[Unit] = &[
     unit("1", [0, 0, 0, 0, 0, 0]),
@@ -96,9 +123,9 @@ macro_rules! costly {
 }
 
 macro_rules! param {
-    ($($t:tt)*) => {
+    ($name:literal, $unit:literal, $desc:literal, $($field:ident).+) => {
         // Every parameter of the robot is a length, mass, modulus, coefficient or count.
-        $crate::table_param!(RobotParams, $($t)*).min(0.0)
+        $crate::table_param!(FmuParams, $name, $unit, $desc, physics.$($field).+).min(0.0)
     };
 }
 
@@ -375,9 +402,9 @@ pub static VARIABLES: &[V] = &[
         "",
         "How the wheels are driven: torque (tau_A, tau_B are inputs) or speed (servo on v_ref)",
         Access::Integer {
-            get: |p: &RobotParams| p.drive_mode as i32,
-            set: |p: &mut RobotParams, v: i32| {
-                p.drive_mode = DriveMode::from_int(v).ok_or("1 = torque, 2 = speed")?;
+            get: |p: &FmuParams| p.physics.drive_mode as i32,
+            set: |p: &mut FmuParams, v: i32| {
+                p.physics.drive_mode = DriveMode::from_int(v).ok_or("1 = torque, 2 = speed")?;
                 Ok(())
             },
             enumeration: Some("DriveMode"),
@@ -566,6 +593,21 @@ pub static VARIABLES: &[V] = &[
         Access::Costly {
             get: |c| f64::from(u8::from(c.n_a >= 0.0 && c.n_b >= 0.0)),
             exact: |_, _, _, _| 0.0,
+        },
+    ),
+    // Appended after the contact outputs, so earlier value references stay.
+    V::new(
+        "lift_off",
+        "",
+        "What the FMU does when the floor would have to pull a wheel down (a negative N_A or \
+         N_B): ignore, warn (once per run and wheel) or stop the run at the crossing",
+        Access::Integer {
+            get: |p: &FmuParams| p.lift_off as i32,
+            set: |p: &mut FmuParams, v: i32| {
+                p.lift_off = LiftOff::from_int(v).ok_or("1 = ignore, 2 = warn, 3 = stop")?;
+                Ok(())
+            },
+            enumeration: Some("LiftOff"),
         },
     ),
 ];

@@ -202,6 +202,7 @@ static INFO: ModelInfo<SteeringFmu> = ModelInfo {
     nx: 0,
     nu: NU,
     nd: disc::ND,
+    event_indicators: &[],
     variables: VARIABLES,
     units: variables::UNITS,
     enumerations: variables::ENUMERATIONS,

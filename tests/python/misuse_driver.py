@@ -226,7 +226,6 @@ def case_null_pointers(f, vr):
         "get_integer_0": lambda c: L.fmi2GetInteger(c, None, 0, None),
         "get_boolean_0": lambda c: L.fmi2GetBoolean(c, None, 0, None),
         "get_string_0": lambda c: L.fmi2GetString(c, None, 0, None),
-        "get_event_indicators_0": lambda c: L.fmi2GetEventIndicators(c, None, 0),
     }
     # fmi2SetInteger/Boolean/String are legal in Instantiated (and Initialization, Event) Mode
     # only (FMI 2.0 section 3.2.3): there nvr = 0 is OK, in Continuous-Time Mode an error even
@@ -253,6 +252,9 @@ def case_null_pointers(f, vr):
         "get_nominals_null_9": lambda c: L.fmi2GetNominalsOfContinuousStates(c, None, 9),
         "completed_step_null_flags": lambda c: L.fmi2CompletedIntegratorStep(c, 1, None, None),
         "new_discrete_states_null": lambda c: L.fmi2NewDiscreteStates(c, None),
+        # The robot has two event indicators (N_A, N_B): NULL for them, or another count.
+        "get_event_indicators_null_2": lambda c: L.fmi2GetEventIndicators(c, None, 2),
+        "get_event_indicators_wrong_nz": lambda c: L.fmi2GetEventIndicators(c, None, 0),
         # A wrong number of states is an error.
         "get_derivatives_wrong_nx": lambda c: L.fmi2GetDerivatives(c, reals(*[0.0] * 3), 3),
         # An unknown value reference is an error.

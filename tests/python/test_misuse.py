@@ -70,7 +70,7 @@ def test_wrong_call_order_is_an_error(case):
 def test_null_pointers(case):
     res, _ = case("null_pointers")
     for key in ("get_real_0", "set_real_0", "get_integer_0", "set_integer_0", "get_boolean_0",
-                "set_boolean_0", "get_string_0", "set_string_0", "get_event_indicators_0"):
+                "set_boolean_0", "get_string_0", "set_string_0"):
         assert res[key] == OK, f"{key}: NULL arrays with length 0 must be accepted ({res})"
     # ... but not where the function itself is illegal (SetInteger/Boolean/String in
     # Continuous-Time Mode), even with nothing to set.
@@ -80,7 +80,7 @@ def test_null_pointers(case):
     for key in ("get_real_null_1", "get_real_null_values", "set_real_null_1", "set_real_null_values",
                 "get_derivatives_null_9", "set_states_null_9", "get_states_null_9", "get_nominals_null_9",
                 "completed_step_null_flags", "new_discrete_states_null", "get_derivatives_wrong_nx",
-                "get_real_bad_vr"):
+                "get_real_bad_vr", "get_event_indicators_null_2", "get_event_indicators_wrong_nz"):
         assert res[key] == ERROR, f"{key}: status {res[key]}, expected fmi2Error ({res})"
 
 
@@ -259,7 +259,10 @@ def test_non_physical_temperatures_are_refused(case):
             assert res[f"msgs_step_complete:{key}"], f"{key} refused without a message"
             # Before initialization: at once or, at the latest, at fmi2ExitInitializationMode.
             assert res[f"instantiated:{key}"] == ERROR or res.get(f"instantiated_exit_init:{key}") == ERROR, res
-    assert res["T_A=1"] == OK and res["T_B=360"] == OK and res["step_with_physical_temperatures"] == OK, res
+    # 1 K on one wheel and 360 K on the other pulls a wheel off the floor at once: the step
+    # is accepted with the lift-off warning (tests/lift_off.rs).
+    assert res["T_A=1"] == OK and res["T_B=360"] == OK, res
+    assert res["step_with_physical_temperatures"] in (OK, WARNING), res
 
 
 def test_non_physical_parameter_is_refused(case):

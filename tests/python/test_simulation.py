@@ -13,7 +13,10 @@ import pytest
 from test_conformance import INPUTS, OUTPUTS, STATES
 
 # The model's default inputs (src/model/robot.rs, `Inputs::default`), set explicitly in fmpy.
-DEFAULT_INPUTS = {"T_A": 288.0, "T_B": 288.0, "tau_A": 0.0, "tau_B": 0.0, "F_A": 0.0, "F_B": 0.0, "v_ref": 2.0}
+# lift_off = ignore (1): these tests compare integrators; the located lift-off events (extra
+# rows in fmpy's Euler, restarts of CVode) are test_lift_off.py's subject.
+DEFAULT_INPUTS = {"T_A": 288.0, "T_B": 288.0, "tau_A": 0.0, "tau_B": 0.0, "F_A": 0.0, "F_B": 0.0, "v_ref": 2.0,
+                  "lift_off": 1}
 # The operating point of Sec. 5 of the paper: 0.0141 N.m on each wheel.
 TAU_PAPER = 0.0141
 
@@ -182,6 +185,7 @@ def fig11():
     start = dict(sc["parameters"])
     start.update(sc["start"])
     start.update(sc["inputs"])
+    start["lift_off"] = 1  # see DEFAULT_INPUTS
     prof = sc["profile"]
     return dict(stop=float(sc["stop_time"]), start=start, time=np.array(prof["time"], float),
                 T_A=np.array(prof["T_A"], float), T_B=np.array(prof["T_B"], float))
@@ -241,11 +245,13 @@ def fig11_metrics(cs, me):
 #   h = 1e-2: Phi 1.0e-9, x_G 2.7e-7, y_G 3.3e-7, min R_A 2.4e-9, min R_B 2.2e-9,
 #             path 6.3e-7, R 2.5e-7 (dominated by the CS tolerance, see the next test).
 #   h = 0.1:  Phi 3.6e-10, x_G 4.4e-7, y_G 7.9e-7, min R_A 1.4e-9, min R_B 2.1e-9,
-#             path 1.1e-6, R 9.4e-8.
+#             path 1.1e-6, R 9.4e-8. Since the FMU has two event indicators (the normal
+#             forces, constant with lift_off = ignore) fmpy runs CVode with root finding and
+#             Phi differs by 4.0e-8 (the other metrics as before).
 FIG11_BOUNDS = {
     1e-3: {"Phi": 2e-7, "x_G": 5e-6, "y_G": 2e-6, "min R_A": 5e-7, "min R_B": 5e-7, "path": 3e-5, "R": 8e-6},
     1e-2: {"Phi": 1e-8, "x_G": 2e-6, "y_G": 2e-6, "min R_A": 2e-8, "min R_B": 2e-8, "path": 3e-6, "R": 1.5e-6},
-    1e-1: {"Phi": 3e-9, "x_G": 3e-6, "y_G": 5e-6, "min R_A": 1e-8, "min R_B": 1e-8, "path": 6e-6, "R": 6e-7},
+    1e-1: {"Phi": 8e-8, "x_G": 3e-6, "y_G": 5e-6, "min R_A": 1e-8, "min R_B": 1e-8, "path": 6e-6, "R": 6e-7},
 }
 
 

@@ -94,6 +94,9 @@ fn run_scenario(file: &Path, o: &Options) -> Result<(), String> {
         if let Some(l) = r.lyapunov {
             println!("  largest Lyapunov exp.  = {l:.3} 1/s");
         }
+        if let Some((t, why)) = &r.stopped {
+            println!("  stopped early at t = {t} s: {why}");
+        }
         println!("  run time               = {:.3} s", r.wall.as_secs_f64());
         println!("  wrote {} and {}", csv.display(), svg.display());
         if let Some((t, why)) = r.failed {
