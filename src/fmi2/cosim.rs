@@ -1,5 +1,5 @@
 //! FMI 2.0 Co-Simulation for any model: `fmi2DoStep` advances the model with the embedded
-//! Dormand–Prince 5(4) integrator under error control (tolerance from fmi2SetupExperiment),
+//! Dormand–Prince 5(4) integrator (8(5,3) at tight tolerances) under error control (tolerance from fmi2SetupExperiment),
 //! inputs held over the step or ramped with their first derivatives, time events of sampled
 //! models handled inside the step. Output derivatives come from the exact directional
 //! derivatives.
@@ -15,7 +15,7 @@ use super::ops::{lookup, OK};
 use super::state::ModelState;
 use super::types::*;
 use crate::fmu::{Access, At, FmuModel};
-use crate::integrate::{Dopri5, EvalError, Failure, Options, Snapshot, System};
+use crate::integrate::{EvalError, Failure, Integrator, Options, Snapshot, System};
 use crate::model::ModelError;
 
 /// Absolute tolerance of the embedded solver relative to its relative tolerance.
@@ -23,7 +23,7 @@ pub const ATOL_PER_RTOL: f64 = 1e-2;
 
 /// The Co-Simulation solver and what a step needs besides the model's values.
 pub struct CoSim {
-    pub solver: Dopri5,
+    pub solver: Integrator,
     /// First derivatives of the inputs for the next step (fmi2SetRealInputDerivatives).
     pub du: Vec<f64>,
     /// Inputs at the start of the step and at a stage time (scratch, allocated once).
@@ -43,7 +43,7 @@ pub struct CoSim {
 impl CoSim {
     pub fn new(nx: usize, nu: usize) -> CoSim {
         CoSim {
-            solver: Dopri5::new(nx, Options::default()),
+            solver: Integrator::for_tolerance(nx, Options::default()),
             du: vec![0.0; nu],
             u0: vec![0.0; nu],
             u_t: vec![0.0; nu],
@@ -58,7 +58,7 @@ impl CoSim {
     pub fn reset(&mut self) {
         self.du.fill(0.0);
         self.solver.set_next_step(Options::default().h_init);
-        self.solver.stats = Default::default();
+        *self.solver.stats_mut() = Default::default();
         self.fsal_valid = false;
         self.last_successful_time = 0.0;
         self.terminated = false;
@@ -185,8 +185,11 @@ impl<M: FmuModel> Instance<M> {
         }
         self.model()?;
         let rtol = self.tolerance.unwrap_or(M::info().experiment.tolerance);
-        self.cs.solver.options.rtol = rtol;
-        self.cs.solver.options.atol = rtol * ATOL_PER_RTOL;
+        // The tolerance picks the method (DOP853 at tight tolerances); a new method starts
+        // afresh.
+        if self.cs.solver.set_tolerances(rtol, rtol * ATOL_PER_RTOL) {
+            self.cs.fsal_valid = false;
+        }
         let ramped = self.cs.du.iter().any(|&d| d != 0.0);
         if !self.cs.fsal_valid || ramped || self.cs.t_int < self.time {
             // Something was set (or the inputs ramp): start again from this point.

@@ -5,21 +5,23 @@
 //! `time f64` | `tolerance flag u8, f64` | `stop-time flag u8, f64` | `x: nx f64` |
 //! `u: nu f64` | `du: nu f64` | `disc: nd f64` | the Co-Simulation solver: `last successful
 //! time f64`, `terminated u8`, `continuation u8`, `t_int f64`, `x_int: nx f64`, `h f64`,
-//! `t_old f64`, `h_old f64`, `dense output: 5 nx f64`, `derivative flag u8`, `nx f64` |
+//! `t_old f64`, `h_old f64`, `method u8` (0 Dormand–Prince 5(4), 1 DOP853), `dense output:
+//! 5 nx (5(4)) or 8 nx (DOP853) f64`, `derivative flag u8`, `nx f64` |
 //! `number of integer parameters u32` | `i32 ...` | `number of real parameters u32` |
 //! `f64 ...` | `FNV-1a 32-bit checksum of everything before it`.
 //! A blob with another magic (an FMI 3.0 state, for one), version, size, GUID or checksum is
 //! refused, and so is one whose values the FMU would refuse through fmi2SetReal.
+//! Version 4 added the method byte (version 3 had no DOP853).
 use super::cosim::CsSnapshot;
 use super::instance::Interface;
 use super::state::ModelState;
 use crate::fmu::{Access, FmuModel};
-use crate::integrate::Snapshot;
+use crate::integrate::{Method, Snapshot};
 
 const MAGIC: &[u8; 8] = b"RSFMI2ST";
 /// Magics of the blobs of this project's other FMI versions (refused with a clear message).
 const OTHER_MAGICS: &[(&[u8; 8], &str)] = &[(b"RSFMI3ST", "FMI 3.0")];
-const VERSION: u32 = 3;
+const VERSION: u32 = 4;
 
 /// Everything that defines the trajectory of an instance from now on.
 #[derive(Clone)]
@@ -102,6 +104,7 @@ impl<M: FmuModel> FmuState<M> {
         out.extend_from_slice(&cs.t_int.to_le_bytes());
         put_all(&mut out, &cs.x_int);
         put_all(&mut out, &[cs.solver.h, cs.solver.t_old, cs.solver.h_old]);
+        out.push(method_code(cs.solver.method));
         put_all(&mut out, &cs.solver.rcont);
         out.push(cs.solver.fsal.is_some() as u8);
         put_all(
@@ -143,7 +146,9 @@ impl<M: FmuModel> FmuState<M> {
             + 8 * (info.nx + 2 * info.nu + info.nd)
             + 8
             + 2
-            + 8 * (1 + info.nx + 3 + 5 * info.nx)
+            + 8 * (1 + info.nx + 3)
+            + 1
+            + 8 * self.cs.solver.method.dense_terms() * info.nx
             + 1
             + 8 * info.nx
             + 4
@@ -170,7 +175,9 @@ impl<M: FmuModel> FmuState<M> {
         let version = r.u32()?;
         if version != VERSION {
             return Err(format!(
-                "serialized FMU state version {version} is not supported (expected {VERSION})"
+                "serialized FMU state version {version} is not supported (this FMU reads \
+                 version {VERSION}; version 3 and older, without the solver's method, come \
+                 from an older build)"
             ));
         }
         let size = r.u64()?;
@@ -213,7 +220,16 @@ impl<M: FmuModel> FmuState<M> {
         let t_int = r.f64()?;
         let x_int = r.vec(info.nx)?;
         let (h_next, t_old, h_old) = (r.f64()?, r.f64()?, r.f64()?);
-        let rcont = r.vec(5 * info.nx)?;
+        let method = match r.take(1)?[0] {
+            0 => Method::Dopri5,
+            1 => Method::Dop853,
+            k => {
+                return Err(format!(
+                    "serialized FMU state has an invalid solver method {k}"
+                ))
+            }
+        };
+        let rcont = r.vec(method.dense_terms() * info.nx)?;
         let has_fsal = r.flag()?;
         let k0 = r.vec(info.nx)?;
         let mut params = M::Params::default();
@@ -280,6 +296,7 @@ impl<M: FmuModel> FmuState<M> {
             model: Some(model),
             cs: CsSnapshot {
                 solver: Snapshot {
+                    method,
                     h: h_next,
                     t_old,
                     h_old,
@@ -293,6 +310,13 @@ impl<M: FmuModel> FmuState<M> {
                 terminated,
             },
         })
+    }
+}
+
+fn method_code(m: Method) -> u8 {
+    match m {
+        Method::Dopri5 => 0,
+        Method::Dop853 => 1,
     }
 }
 

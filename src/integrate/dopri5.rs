@@ -87,6 +87,8 @@ impl std::fmt::Display for Failure {
     }
 }
 
+use super::snapshot::{Method, Snapshot};
+
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
 const A: [[f64; 6]; 7] = [
     [0.0; 6],
@@ -141,18 +143,6 @@ const D: [f64; 7] = [
     69997945.0 / 29380423.0,
 ];
 
-/// What [`Dopri5::snapshot`] saves.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Snapshot {
-    pub h: f64,
-    pub t_old: f64,
-    pub h_old: f64,
-    /// The 5 dense-output coefficient vectors, one after the other.
-    pub rcont: Vec<f64>,
-    /// f(t, x) at the end of the last step, if still valid.
-    pub fsal: Option<Vec<f64>>,
-}
-
 pub struct Dopri5 {
     pub options: Options,
     pub stats: Stats,
@@ -189,6 +179,11 @@ impl Dopri5 {
     /// a jump in the state); the next step evaluates it again.
     pub fn restart(&mut self) {
         self.fsal = false;
+    }
+
+    /// The size of the state vector.
+    pub fn nx(&self) -> usize {
+        self.x_new.len()
     }
 
     /// The step the error control proposes next [s].
@@ -379,6 +374,7 @@ impl Dopri5 {
     /// the last step), enough to continue bit for bit.
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
+            method: Method::Dopri5,
             h: self.h,
             t_old: self.t_old,
             h_old: self.h_old,
@@ -387,8 +383,9 @@ impl Dopri5 {
         }
     }
 
-    /// Restore a [`Dopri5::snapshot`] (of an integrator of the same size).
+    /// Restore a [`Dopri5::snapshot`] (of an integrator of the same size and method).
     pub fn restore(&mut self, s: &Snapshot) {
+        assert_eq!(s.method, Method::Dopri5, "a snapshot of another method");
         self.set_next_step(s.h);
         self.t_old = s.t_old;
         self.h_old = s.h_old;

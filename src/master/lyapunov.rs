@@ -12,7 +12,7 @@ use super::me::{evaluate, initialize, MeSim, Slices};
 use super::run::{scenario_system, with_asymmetry};
 use super::scenario::{Scenario, Where};
 use super::system::{Failure, System};
-use crate::integrate::{self, Dopri5, EvalError, Options};
+use crate::integrate::{self, EvalError, Integrator, Options};
 
 impl Spectrum {
     /// The exponents (largest first) and the mean trace from the growth between the
@@ -174,7 +174,7 @@ pub fn spectrum(fmu: &Fmu, sc: &Scenario, dynamic: &[&str]) -> Result<Spectrum, 
         unit: vec![0.0; k],
         col: vec![0.0; k],
     };
-    let mut ig = Dopri5::new(z.len(), options);
+    let mut ig = Integrator::for_tolerance(z.len(), options).without_dense_output();
     let t0 = t;
     let mut sums = vec![0.0; k];
     let mut history = Vec::new();
@@ -213,6 +213,6 @@ pub fn spectrum(fmu: &Fmu, sc: &Scenario, dynamic: &[&str]) -> Result<Spectrum, 
         trace_mean: z[n + k * k] / time,
         time,
         history,
-        steps: ig.stats.accepted,
+        steps: ig.stats().accepted,
     })
 }

@@ -1,5 +1,6 @@
 //! The Model Exchange master: the continuous states of every FMU of a [`System`] in one
-//! vector, integrated by the crate's Dormand–Prince 5(4) with error control.
+//! vector, integrated by the crate's Dormand–Prince 5(4) with error control (8(5,3) at tight
+//! tolerances).
 //!
 //! Per evaluation: fmi2SetTime and fmi2SetContinuousStates on every FMU, the signals, the
 //! connections in dependency order, fmi2GetDerivatives. After every accepted step
@@ -10,7 +11,7 @@
 use std::ops::Range;
 
 use super::system::{Failure, Node, System};
-use crate::integrate::{self, Dopri5, EvalError, Options, Stats};
+use crate::integrate::{self, EvalError, Integrator, Options, Stats};
 
 /// FMU node and its slice of the state vector.
 pub(super) type Slices = Vec<(usize, Range<usize>)>;
@@ -103,7 +104,7 @@ pub fn initialize(
 pub struct MeSim<'a> {
     pub sys: System<'a>,
     slices: Slices,
-    pub ig: Dopri5,
+    pub ig: Integrator,
     pub t: f64,
     pub x: Vec<f64>,
     dx: Vec<f64>,
@@ -138,7 +139,7 @@ impl<'a> MeSim<'a> {
         let mut sim = MeSim {
             sys,
             slices,
-            ig: Dopri5::new(n, options),
+            ig: Integrator::for_tolerance(n, options).without_dense_output(),
             t: t0,
             x: vec![0.0; n],
             dx: vec![0.0; n],
@@ -211,7 +212,7 @@ impl<'a> MeSim<'a> {
     }
 
     pub fn stats(&self) -> Stats {
-        self.ig.stats
+        self.ig.stats()
     }
 
     /// Integrate to `t_end`, stopping at breakpoints and events on the way; afterwards the
