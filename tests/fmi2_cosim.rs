@@ -584,3 +584,79 @@ fn call_sequence_and_bad_steps_are_errors() {
         assert!(cs.last().contains("illegal call sequence"));
     }
 }
+
+/// At a tight tolerance the FMU's solver is DOP853: its FMU state (8 dense-output terms
+/// instead of 5) goes through a serialized blob into an instance set up with another
+/// tolerance and continues bit for bit; a blob of the previous version is refused.
+#[test]
+fn a_dop853_state_survives_serialization() {
+    let serialize = |cs: &Cs, s: fmi2FMUstate| unsafe {
+        let mut size = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(cs.c, s, &mut size), fmi2OK);
+        let mut blob = vec![0u8; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(cs.c, s, blob.as_mut_ptr() as *mut fmi2Byte, size),
+            fmi2OK
+        );
+        blob
+    };
+    let run = |cs: &Cs| {
+        (20..26)
+            .map(|k| {
+                assert_eq!(cs.step(k as f64 * 0.01, 0.01), fmi2OK, "{}", cs.last());
+                cs.states().map(f64::to_bits)
+            })
+            .collect::<Vec<_>>()
+    };
+    let mut blobs = Vec::new();
+    let mut firsts = Vec::new();
+    for tol in [1e-8, 1e-10] {
+        let cs = Cs::new(tol, SPEED);
+        for k in 0..20 {
+            assert_eq!(cs.step(k as f64 * 0.01, 0.01), fmi2OK);
+        }
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        unsafe { assert_eq!(fmi2GetFMUstate(cs.c, &mut s), fmi2OK) };
+        blobs.push(serialize(&cs, s));
+        firsts.push(run(&cs));
+    }
+    // 3 more dense-output vectors of NX values.
+    assert_eq!(blobs[1].len() - blobs[0].len(), 3 * NX * 8);
+    // The two methods agree to within the looser tolerance.
+    let (a, b) = (firsts[0].last().unwrap(), firsts[1].last().unwrap());
+    let gap = max_rel_diff(&a.map(f64::from_bits), &b.map(f64::from_bits));
+    assert!(gap < 1e-5, "{gap:e}");
+    let blob = &blobs[1];
+    let fresh = Cs::new(1e-6, &[]);
+    unsafe {
+        let mut t: fmi2FMUstate = std::ptr::null_mut();
+        let st = fmi2DeSerializeFMUstate(
+            fresh.c,
+            blob.as_ptr() as *const fmi2Byte,
+            blob.len(),
+            &mut t,
+        );
+        assert_eq!(st, fmi2OK, "{}", fresh.last());
+        assert_eq!(fmi2SetFMUstate(fresh.c, t), fmi2OK);
+    }
+    assert_eq!(
+        run(&fresh),
+        firsts[1],
+        "the deserialized DOP853 steps differently"
+    );
+    // A blob of version 3 (no solver method) is refused, with the reason.
+    let mut old = blob.clone();
+    old[8..12].copy_from_slice(&3u32.to_le_bytes());
+    let n = old.len() - 4;
+    let sum = old[..n].iter().fold(0x811c_9dc5u32, |h, &b| {
+        (h ^ b as u32).wrapping_mul(0x0100_0193)
+    });
+    old[n..].copy_from_slice(&sum.to_le_bytes());
+    unsafe {
+        let mut t: fmi2FMUstate = std::ptr::null_mut();
+        let st =
+            fmi2DeSerializeFMUstate(fresh.c, old.as_ptr() as *const fmi2Byte, old.len(), &mut t);
+        assert_eq!(st, fmi2Error);
+    }
+    assert!(fresh.last().contains("version 3"), "{}", fresh.last());
+}

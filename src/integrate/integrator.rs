@@ -4,8 +4,11 @@ use super::dop853::Dop853;
 use super::dopri5::{Dopri5, Failure, Options, Stats, System};
 use super::snapshot::{Method, Snapshot};
 
-/// From this relative tolerance down, the 8th-order pair takes fewer evaluations than the
-/// 5th-order one on the robot (measured on Fig. 25, see `examples/integrators.rs`).
+/// From this relative tolerance down the 8th-order pair is used. On the robot (Fig. 25,
+/// 1 s, `examples/integrators.rs`) it takes fewer evaluations at every tolerance measured,
+/// 1e-6 to 1e-12 (0.67 to 0.28 times those of the 5(4) pair, 0.61 at 1e-8), with a
+/// smaller error; the threshold stays below the scenarios' own 1e-8 so that their runs, and
+/// the results recorded from them, are unchanged.
 pub const DOP853_FROM_RTOL: f64 = 1e-9;
 
 /// The method [`Integrator::for_tolerance`] picks for a relative tolerance.
@@ -24,6 +27,8 @@ pub struct Integrator {
     dense_output: bool,
 }
 
+// One integrator per simulation, never moved in a hot path: no box needed.
+#[allow(clippy::large_enum_variant)]
 enum Pair {
     Dopri5(Dopri5),
     Dop853(Dop853),

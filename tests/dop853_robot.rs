@@ -1,0 +1,76 @@
+//! DOP853 against the 5(4) pair on the robot: the Fig. 25 scenario (speed-driven, forcing
+//! 10 sin 200t + δ2 sin 300t) through the Model Exchange master and the packed FMU.
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use origami_robot::integrate::{Integrator, Method, Options, Stats};
+use origami_robot::master::run::scenario_system;
+use origami_robot::master::{initialize, Fmu, Interface, MeSim, Scenario};
+
+fn fmu() -> &'static Fmu {
+    static F: OnceLock<Fmu> = OnceLock::new();
+    F.get_or_init(|| {
+        let dir: PathBuf = origami_robot::packaging::default_fmu_dir()
+            .expect("target dir")
+            .with_file_name("fmu-dop853-test");
+        let path = origami_robot::packaging::build_fmu::<origami_robot::robot_fmu::RobotFmu>(&dir)
+            .unwrap_or_else(|e| panic!("{e}"));
+        Fmu::load(&path).unwrap_or_else(|e| panic!("{e}"))
+    })
+}
+
+/// The states on the output grid up to `t_end`, with the integrator `make` builds.
+fn run(make: fn(usize, Options) -> Integrator, rtol: f64, t_end: f64) -> (Stats, Vec<f64>) {
+    let sc = Scenario::load(Path::new("scenarios/fig25.toml")).unwrap();
+    let mut sys = scenario_system(fmu(), &sc, Interface::ModelExchange).unwrap();
+    initialize(&mut sys, 0.0, sc.stop_time, None).unwrap();
+    let options = Options {
+        rtol,
+        atol: rtol * sc.atol / sc.rtol,
+        h_init: 1e-5,
+        h_max: 2e-3,
+        ..Options::default()
+    };
+    let mut sim = MeSim::new(sys, 0.0, sc.stop_time, options).unwrap();
+    // The master picks by tolerance; here the method is forced.
+    assert_eq!(sim.ig.method(), origami_robot::integrate::method_for(rtol));
+    sim.ig = make(sim.x.len(), options);
+    let n = (t_end / sc.output_interval).round() as usize;
+    let mut states = Vec::new();
+    for k in 1..=n {
+        sim.advance_to(k as f64 * sc.output_interval).unwrap();
+        states.extend_from_slice(&sim.x);
+    }
+    (sim.stats(), states)
+}
+
+fn gap(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// 0.1 s of Fig. 25 (the trajectories separate at about 70 /s, so a short window): both
+/// pairs at rtol 1e-10 agree with a DOP853 reference at 1e-13 to within 100 rtol
+/// (measured: 5(4) 7.3e-9, 8(5,3) 7.0e-10 over 1 s of outputs up to 0.1 s), and DOP853
+/// takes fewer evaluations (measured 2.2 times fewer over 1 s).
+#[test]
+fn fig25_with_both_pairs() {
+    let dop853 = |n, o| Integrator::dop853(n, o).without_dense_output();
+    let (_, reference) = run(dop853, 1e-13, 0.1);
+    let (s5, x5) = run(Integrator::dopri5, 1e-10, 0.1);
+    let (s8, x8) = run(dop853, 1e-10, 0.1);
+    let (s8d, x8d) = run(Integrator::dop853, 1e-10, 0.1);
+    let (g5, g8) = (gap(&x5, &reference), gap(&x8, &reference));
+    println!("dopri5 {s5:?} gap {g5:.1e}\ndop853 {s8:?} gap {g8:.1e}\n+dense {s8d:?}");
+    assert!(g5 < 1e-8 && g8 < 1e-8, "{g5:e} {g8:e}");
+    assert!(gap(&x5, &x8) < 2e-8);
+    // The dense output changes the evaluations, not the steps.
+    assert_eq!(x8d, x8);
+    assert_eq!(s8d.accepted, s8.accepted);
+    assert_eq!(s8d.evaluations - s8.evaluations, 4 * s8.accepted);
+    assert!(s8.evaluations * 3 < s5.evaluations * 2, "{s8:?} {s5:?}");
+    // At the scenario's own tolerance (1e-8) the master keeps the 5(4) pair.
+    assert_eq!(origami_robot::integrate::method_for(1e-8), Method::Dopri5);
+}
