@@ -76,6 +76,15 @@ fn a_lift_off_is_reported_once_per_wheel_at_the_located_crossing() {
     }
     // Nothing else was reported, and the run went on to the end (the bilateral contact).
     assert_eq!(r.messages.len(), 2, "{:?}", r.messages);
+    // Two state events: a wheel's indicator is retired once it warned (N_A and N_B cross
+    // zero again later, and would stop the integrator at every crossing).
+    assert_eq!(r.state_events, 2);
+    let n_a = r.trajectory.column("N_A").unwrap();
+    let sign_changes = n_a
+        .windows(2)
+        .filter(|w| (w[0] > 0.0) != (w[1] > 0.0))
+        .count();
+    assert!(sign_changes > 2, "N_A changes sign {sign_changes} times");
     assert!(r.stopped.is_none());
     assert_eq!(*r.trajectory.column("time").unwrap().last().unwrap(), 8.0);
 }

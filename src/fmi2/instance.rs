@@ -380,7 +380,14 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The event indicators at the current point (the costly outputs computed at most once).
+    /// An indicator whose warning was given is retired: constant 1 for the rest of the run
+    /// (it changed at the event where it warned), so a run is not stopped at every later
+    /// crossing for nothing.
     pub fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), Problem> {
+        if self.warned.iter().all(|w| *w) {
+            z.fill(1.0);
+            return Ok(());
+        }
         self.derivatives()?;
         let d = self.cache.derived.expect("set with the derivatives");
         let model = self.model.as_ref().expect("built");
@@ -401,6 +408,9 @@ impl<M: FmuModel> Instance<M> {
         };
         model.event_indicators(&at, &mut costly, z)?;
         self.cache.costly = cached;
+        for (zi, _) in z.iter_mut().zip(&self.warned).filter(|(_, w)| **w) {
+            *zi = 1.0;
+        }
         if let Some(i) = z.iter().position(|v| !v.is_finite()) {
             return Err(Problem::discard(format!(
                 "event indicator {} is not finite ({}) at this state",

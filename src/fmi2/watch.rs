@@ -113,9 +113,12 @@ impl Watch {
         x: &[f64],
         warned: &[bool],
     ) -> Result<Option<Crossing>, ModelError> {
+        self.valid = true;
+        if warned.iter().all(|w| *w) {
+            return Ok(None);
+        }
         self.eval(model, inputs, t, x)?;
         std::mem::swap(&mut self.z, &mut self.z_prev);
-        self.valid = true;
         // Already negative where the trajectory starts: the crossing is here.
         let first = self.z_prev.iter().position(|&z| z < 0.0);
         Ok(first.and_then(|i| reacting(model, i, t, self.z_prev[i], warned)))
@@ -133,6 +136,10 @@ impl Watch {
         warned: &[bool],
     ) -> Result<Option<Crossing>, ModelError> {
         let (t0, t1) = interval;
+        if warned.iter().all(|w| *w) {
+            // Every indicator is retired (see `Instance::event_indicators`).
+            return Ok(None);
+        }
         self.eval(model, inputs, t1, x1)?;
         let mut found: Option<Crossing> = None;
         for i in 0..self.z.len() {

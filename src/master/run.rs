@@ -145,6 +145,8 @@ pub struct Run {
     pub stopped: Option<(f64, String)>,
     /// What the FMUs logged with fmi2Warning or worse (instance, message), in order.
     pub messages: Vec<(String, String)>,
+    /// State events the Model Exchange master located.
+    pub state_events: usize,
     pub wall: Duration,
 }
 
@@ -423,6 +425,7 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
     out.stats = sim.stats();
     out.stopped = sim.stopped.clone();
     out.messages = messages(&sim.sys);
+    out.state_events = sim.state_events;
     if lyap_time > 0.0 {
         out.lyapunov = Some(lyap_sum / lyap_time);
     }
