@@ -47,7 +47,7 @@ pub struct Run {
 }
 
 /// The state names in the model's order ([`ix`]).
-const STATES: [&str; NX] = [
+pub const STATES: [&str; NX] = [
     "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
 ];
 

@@ -31,10 +31,13 @@ usage:
       build the FMUs (target/fmu/), load OrigamiRobot.fmu like an importer and run the
       scenario (default scenarios/fig11.toml); writes target/scenarios/<name>.csv and .svg
   origami-robot run FILE... [--no-build] [--cs | --me] [--out DIR] [--stop-time T]
-                    [--cases N] [--step H]
+                    [--cases N] [--step H] [--summary JSON] [--summary-only]
       run scenario files (.toml; every case of a sweep, or the first N) or SSP systems
       (.ssp: Co-Simulation at a communication step H, default 0.01 s, or --me: every
-      FMU's Model Exchange interface in one error-controlled integrator)
+      FMU's Model Exchange interface in one error-controlled integrator); --summary
+      writes one JSON record per scenario run (status and message, final values and
+      min/max/mean of every column, Lyapunov exponent, regime, wall time) and runs every
+      file and case even when one fails; --summary-only writes no CSV or SVG
   origami-robot euler --step H --stop T --out CSV [--drive-mode 1|2] [--v0 V]
                       [--set NAME=VALUE]...
       fixed-step explicit Euler on the Rust model from Robot::default_state() with the
@@ -83,7 +86,9 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
         cases: None,
         step: None,
         robot_fmu: fmu_dir.join(format!("{MODEL_IDENTIFIER}.fmu")),
+        no_files: false,
     };
+    let mut summary: Option<PathBuf> = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -99,6 +104,10 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
             "--stop-time" if !fig11 => o.stop_time = Some(number(a, it.next())?),
             "--step" if !fig11 => o.step = Some(number(a, it.next())?),
             "--cases" if !fig11 => o.cases = Some(number(a, it.next())? as usize),
+            "--summary" if !fig11 => {
+                summary = Some(PathBuf::from(it.next().ok_or("--summary needs a file")?))
+            }
+            "--summary-only" if !fig11 => o.no_files = true,
             s if s.starts_with("--") => return Err(format!("unknown option {s:?}\n{USAGE}")),
             f if !fig11 => files.push(PathBuf::from(f)),
             other => return Err(format!("unexpected argument {other:?}\n{USAGE}")),
@@ -114,10 +123,31 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
         packaging::cargo_build_libraries()?;
         packaging::build_fmus(&fmu_dir).map_err(|e| format!("packaging the FMUs failed: {e}"))?;
     }
+    if o.no_files && summary.is_none() {
+        return Err("--summary-only needs --summary FILE".into());
+    }
     println!("FMU: {}", o.robot_fmu.display());
+    let Some(summary) = summary else {
+        for f in &files {
+            println!("== {}", f.display());
+            run_cmd::run_file(f, &o, None)?;
+        }
+        return Ok(());
+    };
+    // With a summary every file is run; the errors are in the records (and the exit status).
+    let mut records = vec![];
+    let mut errors = vec![];
     for f in &files {
         println!("== {}", f.display());
-        run_cmd::run_file(f, &o)?;
+        if let Err(e) = run_cmd::run_file(f, &o, Some(&mut records)) {
+            eprintln!("origami-robot: {e}");
+            errors.push(e);
+        }
     }
-    Ok(())
+    run_cmd::write_summary(&summary, &o.robot_fmu, records)?;
+    println!("wrote {}", summary.display());
+    match errors.len() {
+        0 => Ok(()),
+        n => Err(format!("{n} of {} files had failed runs", files.len())),
+    }
 }

@@ -1,6 +1,9 @@
 //! `origami-robot run FILE...`: scenario files (`.toml`) and SSP systems (`.ssp`) through
-//! the crate's master; a CSV, an SVG and a summary per run.
+//! the crate's master; a CSV, an SVG and a summary per run, and with `--summary FILE` a
+//! machine-readable summary of every scenario run (JSON, [`record`]).
 use std::path::{Path, PathBuf};
+
+use serde_json::{json, Map, Value};
 
 use origami_robot::master::ssp::Ssp;
 use origami_robot::master::{
@@ -19,13 +22,33 @@ pub struct Options {
     pub step: Option<f64>,
     /// The robot FMU for scenarios that name none.
     pub robot_fmu: PathBuf,
+    /// Write no CSV and no SVG (`--summary-only`).
+    pub no_files: bool,
 }
 
-pub fn run_file(file: &Path, o: &Options) -> Result<(), String> {
-    std::fs::create_dir_all(&o.out_dir).map_err(|e| format!("{}: {e}", o.out_dir.display()))?;
+/// Run one file. With `summary`, every scenario case is run even when one fails, and each
+/// adds its record (a failure to read or load the scenario too); the error returned then
+/// only says how many failed.
+pub fn run_file(file: &Path, o: &Options, summary: Option<&mut Vec<Value>>) -> Result<(), String> {
+    if !o.no_files {
+        std::fs::create_dir_all(&o.out_dir).map_err(|e| format!("{}: {e}", o.out_dir.display()))?;
+    }
     match file.extension().and_then(|e| e.to_str()) {
         Some("ssp") => run_ssp(file, o),
-        Some("toml") => run_scenario(file, o),
+        Some("toml") => match summary {
+            None => run_scenario(file, o, None),
+            Some(records) => {
+                let before = records.len();
+                let r = run_scenario(file, o, Some(records));
+                if let Err(e) = &r {
+                    if records.len() == before {
+                        // Refused before any case ran (the file, the scenario, the FMU).
+                        records.push(error_record(file, e));
+                    }
+                }
+                r
+            }
+        },
         _ => Err(format!(
             "{}: expected a .toml scenario or an .ssp system",
             file.display()
@@ -33,7 +56,11 @@ pub fn run_file(file: &Path, o: &Options) -> Result<(), String> {
     }
 }
 
-fn run_scenario(file: &Path, o: &Options) -> Result<(), String> {
+fn run_scenario(
+    file: &Path,
+    o: &Options,
+    mut summary: Option<&mut Vec<Value>>,
+) -> Result<(), String> {
     let mut sc = Scenario::load(file)?;
     if let Some(t) = o.stop_time {
         sc.stop_time = t;
@@ -53,6 +80,7 @@ fn run_scenario(file: &Path, o: &Options) -> Result<(), String> {
         cases.truncate(n.max(1));
     }
     let n = cases.len();
+    let mut failed = 0;
     for (k, (value, case)) in cases.iter().enumerate() {
         let label = if n > 1 {
             format!("{}_{}", sc.name, k + 1)
@@ -73,11 +101,15 @@ fn run_scenario(file: &Path, o: &Options) -> Result<(), String> {
                 ..RunOptions::default()
             },
         );
-        let csv = o.out_dir.join(format!("{label}.csv"));
-        std::fs::write(&csv, r.trajectory.csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
-        let svg = o.out_dir.join(format!("{label}.svg"));
-        plot::save(&svg, &robot_figure(&label, &r.trajectory))?;
-        summary(&r.trajectory)?;
+        if !o.no_files {
+            let csv = o.out_dir.join(format!("{label}.csv"));
+            std::fs::write(&csv, r.trajectory.csv())
+                .map_err(|e| format!("{}: {e}", csv.display()))?;
+            let svg = o.out_dir.join(format!("{label}.svg"));
+            plot::save(&svg, &robot_figure(&label, &r.trajectory))?;
+            println!("  wrote {} and {}", csv.display(), svg.display());
+        }
+        summary_text(&r.trajectory)?;
         match o.interface {
             Interface::ModelExchange => {
                 let s = r.stats;
@@ -95,12 +127,109 @@ fn run_scenario(file: &Path, o: &Options) -> Result<(), String> {
             println!("  largest Lyapunov exp.  = {l:.3} 1/s");
         }
         println!("  run time               = {:.3} s", r.wall.as_secs_f64());
-        println!("  wrote {} and {}", csv.display(), svg.display());
-        if let Some((t, why)) = r.failed {
-            return Err(format!("{label} stopped at t = {t}: {why}"));
+        let key = sc.sweep.as_ref().map(|s| s.key.as_str());
+        match summary.as_deref_mut() {
+            Some(records) => {
+                records.push(record(file, &label, k + 1, key, *value, case, &r));
+                if let Some((t, why)) = &r.failed {
+                    eprintln!("origami-robot: {label} stopped at t = {t}: {why}");
+                    failed += 1;
+                }
+            }
+            None => {
+                if let Some((t, why)) = r.failed {
+                    return Err(format!("{label} stopped at t = {t}: {why}"));
+                }
+            }
         }
     }
+    if failed > 0 {
+        return Err(format!("{failed} of {n} runs of {} failed", file.display()));
+    }
     Ok(())
+}
+
+/// The summary record of one scenario run: what ran, its status, the final value and the
+/// min / max / mean of every recorded column, the Lyapunov estimate, the regime (the
+/// crate's rule, [`origami_robot::master::regime`]; "unknown" without sections or when the
+/// run failed), the integrator's counts and the wall time.
+fn record(
+    file: &Path,
+    label: &str,
+    case: usize,
+    key: Option<&str>,
+    value: f64,
+    sc: &Scenario,
+    r: &master::Run,
+) -> Value {
+    let tr = &r.trajectory;
+    let mut finals = Map::new();
+    let mut stats = Map::new();
+    for (i, name) in tr.names.iter().enumerate() {
+        let col = || tr.rows.iter().map(|row| row[i]);
+        let n = tr.rows.len();
+        let last = tr.rows.last().map_or(f64::NAN, |row| row[i]);
+        finals.insert(name.clone(), json!(last));
+        if n > 0 {
+            let min = col().fold(f64::INFINITY, f64::min);
+            let max = col().fold(f64::NEG_INFINITY, f64::max);
+            let mean = col().sum::<f64>() / n as f64;
+            stats.insert(name.clone(), json!({"min": min, "max": max, "mean": mean}));
+        }
+    }
+    let (regime, points) = if r.failed.is_some() || r.sections.is_empty() {
+        ("unknown".to_string(), None)
+    } else {
+        let (g, n) = r.regime();
+        (g.label(), Some(n))
+    };
+    let t_end = tr.rows.last().map_or(0.0, |row| row[0]);
+    json!({
+        "file": file.display().to_string(),
+        "scenario": sc.name,
+        "label": label,
+        "case": case,
+        "sweep_key": key,
+        "sweep_value": if key.is_some() { json!(value) } else { Value::Null },
+        "status": if r.failed.is_some() { "error" } else { "ok" },
+        "message": r.failed.as_ref().map(|(_, m)| m.clone()),
+        "stopped_at": r.failed.as_ref().map(|(t, _)| *t),
+        "stop_time": sc.stop_time,
+        "t_end": t_end,
+        "final": finals,
+        "stats": stats,
+        "lyapunov": r.lyapunov,
+        "regime": regime,
+        "section_samples": r.sections.len(),
+        "section_points": points,
+        "steps_accepted": r.stats.accepted,
+        "steps_rejected": r.stats.rejected,
+        "evaluations": r.stats.evaluations,
+        "do_steps": r.do_steps,
+        "wall_time": r.wall.as_secs_f64(),
+    })
+}
+
+/// The record of a scenario file that could not be run at all.
+fn error_record(file: &Path, message: &str) -> Value {
+    json!({
+        "file": file.display().to_string(),
+        "scenario": Value::Null,
+        "status": "error",
+        "message": message,
+        "regime": "unknown",
+        "final": {},
+        "stats": {},
+        "lyapunov": Value::Null,
+        "wall_time": 0.0,
+    })
+}
+
+/// Write the summary of all runs: `{"fmu": ..., "runs": [...]}`, NaN as null.
+pub fn write_summary(path: &Path, robot_fmu: &Path, runs: Vec<Value>) -> Result<(), String> {
+    let v = json!({"fmu": robot_fmu.display().to_string(), "runs": runs});
+    let text = serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?;
+    std::fs::write(path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// The path of G, the radii and the temperatures (the columns that exist).
@@ -119,9 +248,13 @@ fn robot_figure(title: &str, tr: &Trajectory) -> String {
     plot::render(title, &[path, radii, temps], 3, 420.0, 360.0)
 }
 
-fn summary(tr: &Trajectory) -> Result<(), String> {
+fn summary_text(tr: &Trajectory) -> Result<(), String> {
     let c = |n: &str| tr.column(n);
     let last = |v: &[f64]| *v.last().unwrap_or(&f64::NAN);
+    if tr.rows.is_empty() {
+        println!("scenario recorded nothing (it failed before the first output)");
+        return Ok(());
+    }
     let t = c("time")?;
     println!("scenario finished at t = {} s", last(&t));
     if let (Ok(phi), Ok(x), Ok(y), Ok(ra), Ok(rb)) =
@@ -217,7 +350,7 @@ fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
         ssp.name,
         wall.elapsed().as_secs_f64()
     );
-    summary(&tr)?;
+    summary_text(&tr)?;
     println!("  wrote {} and {}", csv.display(), svg.display());
     result
 }

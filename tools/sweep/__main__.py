@@ -1,0 +1,5 @@
+import sys
+
+from tools.sweep import main
+
+sys.exit(main())
