@@ -36,7 +36,7 @@ stop_time = 0.3
 
 
 def without_wall(rows):
-    return [{k: v for k, v in r.items() if k != "wall_time"} for r in rows]
+    return [{k: v for k, v in r.items() if k not in ("wall_time", "cpu_time")} for r in rows]
 
 
 @pytest.fixture(scope="module")
@@ -70,7 +70,7 @@ def test_dask_table_equals_serial_run(spec_file, dask_run):
             row["regime"].startswith("period-")
         assert row["exponent"] is not None and row["t_end"] == pytest.approx(0.3)
         assert 0.06 < row["max:R_A"] < 0.17 and row["mean:E_kin"] > 0
-        assert row["message"] is None and row["wall_time"] > 0
+        assert row["message"] is None and row["wall_time"] > 0 and row["cpu_time"] > 0
 
 
 def test_a_refused_parameter_is_recorded_and_the_rest_goes_on(dask_run):
@@ -93,6 +93,16 @@ def test_a_discard_is_recorded_with_its_message(tmp_path):
     assert good["status"] == "ok", good
     assert bad["status"] == "error" and "fmi2Discard" in bad["message"], bad
     assert bad["t_end"] < 0.3
+
+
+def test_a_point_past_its_timeout_is_recorded(tmp_path):
+    spec = tmp_path / "slow.toml"
+    spec.write_text(DISCARD_SPEC.replace("stop_time = 0.3", "stop_time = 100.0")
+                    .replace("[10.0, 300.0]", "[10.0]").replace('outputs = ["Phi"]',
+                                                              'outputs = ["Phi"]\ntimeout = 0.5'))
+    (row,) = sweep.run_sweep(sweep.Spec.load(spec), tmp_path / "t.csv", serial=True,
+                             progress_display=False).rows
+    assert row["status"] == "error" and row["message"] == "timed out after 0.5 s", row
 
 
 def test_a_rerun_runs_only_what_is_not_done(spec_file, dask_run, tmp_path):

@@ -33,8 +33,10 @@ or times out) is a row with status "error" and the message, and the sweep goes o
 The table has one row per point, in the spec's order: `point` (a stable hash of the swept
 values), `index`, one column per swept key, `status`, `message`, `regime`, `section_points`,
 `exponent` (largest Lyapunov exponent when the scenario's [analysis] asks for it), one
-column per requested output, `t_end`, `wall_time` (the runner's, s) and `spec` (a hash of
-the base scenario, [set] and outputs). Parquet (pyarrow), or CSV when the name ends in .csv.
+column per requested output (for a failed point: where it stopped, at `t_end`), `t_end`,
+`wall_time` (the runner's, s), `cpu_time` (the runner process's user + system time, s) and
+`spec` (a hash of the base scenario, [set] and outputs). Parquet (pyarrow), or CSV when the
+name ends in .csv.
 
 Rerun: the existing table is read, and a point whose `point` and `spec` match a row with
 status "ok" is not run again; failed points are run again (a failure can be the machine's:
@@ -198,10 +200,35 @@ def point_id(point: dict) -> str:
 # One point (runs on a worker)
 
 
+def _run(cmd: list[str], log_path: Path, timeout: float) -> tuple[int, str, float]:
+    """Run cmd with its output in log_path: (exit code, output, CPU seconds of the process,
+    user + system, from wait4: its own cost, whatever else the machine runs)."""
+    timed_out = threading.Event()
+    with open(log_path, "w+") as log:
+        p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+
+        def kill():
+            timed_out.set()
+            p.kill()
+
+        timer = threading.Timer(timeout, kill)
+        timer.start()
+        try:
+            _, status, usage = os.wait4(p.pid, 0)
+        finally:
+            timer.cancel()
+        p.returncode = code = os.waitstatus_to_exitcode(status)  # reaped: Popen must not wait
+        log.seek(0)
+        text = log.read()
+    if timed_out.is_set():
+        raise subprocess.TimeoutExpired(cmd, timeout)
+    return code, text, usage.ru_utime + usage.ru_stime
+
+
 def run_point(point: dict, scenario: dict, outputs: list[str], runner: str, timeout: float) -> dict:
     """Run one scenario through the runner; one row of results (never raises)."""
     row = {"status": "error", "message": None, "regime": None, "section_points": None,
-           "exponent": None, "t_end": None, "wall_time": None}
+           "exponent": None, "t_end": None, "wall_time": None, "cpu_time": None}
     row.update({o: None for o in outputs})
     with tempfile.TemporaryDirectory(prefix="sweep-") as d:
         toml_path = Path(d) / "point.toml"
@@ -210,16 +237,17 @@ def run_point(point: dict, scenario: dict, outputs: list[str], runner: str, time
         cmd = [runner, "run", "--no-build", "--summary-only", "--summary", str(summary),
                str(toml_path)]
         try:
-            r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+            code, log, cpu = _run(cmd, Path(d) / "log.txt", timeout)
         except subprocess.TimeoutExpired:
             row["message"] = f"timed out after {timeout} s"
             return row
         except OSError as e:
             row["message"] = f"cannot run {runner}: {e}"
             return row
+        row["cpu_time"] = cpu
         if not summary.is_file():
-            tail = (r.stderr or r.stdout).strip().splitlines()[-3:]
-            row["message"] = f"the runner wrote no summary (exit {r.returncode}): " + " | ".join(tail)
+            tail = log.strip().splitlines()[-3:]
+            row["message"] = f"the runner wrote no summary (exit {code}): " + " | ".join(tail)
             return row
         runs = json.loads(summary.read_text())["runs"]
     rec = runs[0]
@@ -227,7 +255,7 @@ def run_point(point: dict, scenario: dict, outputs: list[str], runner: str, time
     row["message"] = rec.get("message")
     if rec["status"] != "ok":
         # The FMU's own words (its logged errors and discards) say why.
-        logged = [ln for ln in r.stderr.splitlines()
+        logged = [ln for ln in log.splitlines()
                   if ln.startswith(("[fmi2Error]", "[fmi2Discard]", "[fmi2Fatal]"))]
         if logged:
             row["message"] = f"{row['message']} (FMU: {logged[-1]})"
@@ -262,7 +290,8 @@ def schema(spec: Spec):
         + [("status", pa.string()), ("message", pa.string()), ("regime", pa.string()),
            ("section_points", pa.int64()), ("exponent", pa.float64())]
         + [(o, pa.float64()) for o in spec.outputs]
-        + [("t_end", pa.float64()), ("wall_time", pa.float64()), ("spec", pa.string())]
+        + [("t_end", pa.float64()), ("wall_time", pa.float64()), ("cpu_time", pa.float64()),
+           ("spec", pa.string())]
     )
 
 
@@ -328,7 +357,7 @@ def run_sweep(spec: Spec, out: str | Path, *, workers: int = 2, scheduler: str |
     lock = threading.Lock()
     last_write = [time.monotonic()]
 
-    def finish(i, pid, p, result, final=False):
+    def finish(i, pid, p, result):
         with lock:
             rows[pid] = {"point": pid, "index": i, **p, **result, "spec": spec.digest}
             if time.monotonic() - last_write[0] > CHECKPOINT_SECONDS:
@@ -346,7 +375,7 @@ def run_sweep(spec: Spec, out: str | Path, *, workers: int = 2, scheduler: str |
         if progress_display and todo:
             print()
     else:
-        from dask.distributed import Client, LocalCluster, progress
+        from dask.distributed import Client, LocalCluster, as_completed, progress
 
         cluster = None
         if scheduler:
@@ -356,18 +385,30 @@ def run_sweep(spec: Spec, out: str | Path, *, workers: int = 2, scheduler: str |
                                    dashboard_address=None, processes=True)
             client = Client(cluster)
         try:
-            futures = []
-            for i, pid, p in todo:
-                f = client.submit(run_point, *args(p), key=f"sweep-point-{pid}-{os.urandom(3).hex()}",
-                                  pure=False)
-                f.add_done_callback(
-                    lambda f, i=i, pid=pid, p=p: f.status == "finished" and finish(i, pid, p, f.result()))
-                futures.append(f)
+            # Unique keys: a long-lived scheduler may still know an earlier run's.
+            points = {f"sweep-point-{pid}-{os.urandom(3).hex()}": (i, pid, p)
+                      for i, pid, p in todo}
+            futures = [client.submit(run_point, *args(p), key=key, pure=False)
+                       for key, (_, _, p) in points.items()]
+
+            def collect():
+                # Results as they come (checkpoints), while dask's progress bar holds the
+                # main thread; a point that dask itself lost (e.g. a worker killed too often)
+                # is recorded as failed too.
+                for f in as_completed(futures):
+                    i, pid, p = points[f.key]
+                    try:
+                        res = f.result()
+                    except Exception as e:  # noqa: BLE001 - any loss of the point
+                        res = {"status": "error", "message": f"dask: {type(e).__name__}: {e}",
+                               "regime": None}
+                    finish(i, pid, p, res)
+
+            collector = threading.Thread(target=collect)
+            collector.start()
             if progress_display:
                 progress(futures)
-            results = client.gather(futures)
-            for (i, pid, p), res in zip(todo, results):
-                finish(i, pid, p, res)
+            collector.join()
         finally:
             client.close()
             if cluster is not None:
