@@ -16,9 +16,10 @@ from tools import sweep  # noqa: E402
 
 SPEC = f"""
 base = "{ROOT / 'scenarios' / 'fig25.toml'}"
-outputs = ["Phi", "y_G", "max:R_A", "mean:E_kin"]
+outputs = ["Phi", "y_G", "max:R_A", "mean:E_kin", "max:T_B"]
 [set]
 stop_time = 0.3
+inputs.T_B = {{ offset = 288.0, sines = [[1.0, 6.0, 0.0]] }}
 [grid]
 "forcing.delta2_A" = [0.5, 1.0]
 parameters.m_G = [0.1, 0.2, -1.0]
@@ -70,6 +71,7 @@ def test_dask_table_equals_serial_run(spec_file, dask_run):
             row["regime"].startswith("period-")
         assert row["exponent"] is not None and row["t_end"] == pytest.approx(0.3)
         assert 0.06 < row["max:R_A"] < 0.17 and row["mean:E_kin"] > 0
+        assert row["max:T_B"] == pytest.approx(289.0, abs=0.01)
         assert row["message"] is None and row["wall_time"] > 0 and row["cpu_time"] > 0
 
 

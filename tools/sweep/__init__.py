@@ -75,15 +75,15 @@ class SpecError(ValueError):
     pass
 
 
-def _flatten(table: dict, prefix: str = "") -> dict:
-    """{"forcing": {"rho": v}} -> {"forcing.rho": v} (TOML dotted keys and subtables)."""
+def _flatten(table: dict) -> dict:
+    """{"forcing": {"rho": v}} -> {"forcing.rho": v} (TOML dotted keys and subtables); a
+    value below a section stays as it is (an input's inline table in [set])."""
     out = {}
     for k, v in table.items():
-        key = f"{prefix}{k}"
-        if isinstance(v, dict):
-            out.update(_flatten(v, key + "."))
+        if k in SECTIONS and isinstance(v, dict):
+            out.update({f"{k}.{name}": value for name, value in v.items()})
         else:
-            out[key] = v
+            out[k] = v
     return out
 
 
@@ -121,7 +121,7 @@ class Spec:
             stat, _, col = o.rpartition(":")
             if stat and stat not in STATS:
                 raise SpecError(f"output {o!r}: a column, or {'/'.join(STATS)}:column")
-        fixed = {k: v for k, v in _flatten(raw.get("set", {})).items()}
+        fixed = _flatten(raw.get("set", {}))
         if ("grid" in raw) == ("sample" in raw):
             raise SpecError(f"{path}: needs a [grid] or a [sample] (one of them)")
         if "grid" in raw:
