@@ -152,18 +152,22 @@ def test_the_command_line_and_the_runner_summary(spec_file, tmp_path, rust_runne
 
 def test_spec_errors_are_named(tmp_path):
     for text, why in [
-        ('base = "x.toml"\n[grid]\na = [1.0]\n[sample]\nn = 2\n', "one of them"),
+        (f'base = "{ROOT / "scenarios" / "fig25.toml"}"\n[grid]\na = [1.0]\n[sample]\nn = 2\n',
+         "one of them"),
+        (f'base = "{ROOT / "scenarios" / "fig25.toml"}"\nstop_time = 1.0\n[grid]\na = [1.0]\n',
+         "unknown keys"),
         (f'base = "{ROOT / "scenarios" / "fig23.toml"}"\n[grid]\nstop_time = [1.0]\n', "[sweep]"),
         (f'base = "{ROOT / "scenarios" / "fig25.toml"}"\n[grid]\n"bogus.x" = [1.0]\n', "section"),
         (f'base = "{ROOT / "scenarios" / "fig25.toml"}"\noutputs = ["median:R_A"]\n[grid]\n'
          'stop_time = [1.0]\n', "median"),
+        (f'base = "{ROOT / "scenarios" / "fig25.toml"}"\n[grid]\nstop_time = [1.0, 1]\n',
+         "twice"),
     ]:
         p = tmp_path / "bad.toml"
         p.write_text(text)
-        with pytest.raises((sweep.SpecError, FileNotFoundError)) as e:
+        with pytest.raises(sweep.SpecError, match=None) as e:
             sweep.Spec.load(p)
-        if not isinstance(e.value, FileNotFoundError):
-            assert why in str(e.value), (text, e.value)
+        assert why in str(e.value), (text, e.value)
 
 
 def test_samples_are_reproducible_latin_hypercubes(tmp_path):

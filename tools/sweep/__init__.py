@@ -41,7 +41,8 @@ name ends in .csv.
 Rerun: the existing table is read, and a point whose `point` and `spec` match a row with
 status "ok" is not run again; failed points are run again (a failure can be the machine's:
 a timeout, a killed worker), unless --keep-failed. The table is rewritten with the spec's
-points only, and every 10 s while the sweep runs, so an interrupted sweep resumes.
+points only, and every 10 s while the sweep runs, so an interrupted sweep resumes. The
+table does not know which build of the FMU made it: start a new one after changing the model.
 """
 
 from __future__ import annotations
@@ -147,6 +148,8 @@ class Spec:
             points = _sample(ranges, n, seed, method)
         for k in list(fixed) + keys:
             _target(k)  # check the key's form
+        if len({point_id(p) for p in points}) < len(points):
+            raise SpecError(f"{path}: the same point twice (a value repeated in a list)")
         spec = Spec(base, outputs, keys, points, fixed, float(raw.get("timeout", 600.0)))
         spec.digest = _hash({"base": base, "set": fixed, "outputs": outputs})
         return spec
