@@ -6,6 +6,8 @@ rerun runs nothing that is done. Points are short (0.3 s of the Fig. 25 forcing)
 import json
 import subprocess
 import sys
+import time
+from pathlib import Path
 
 import pytest
 
@@ -129,6 +131,32 @@ def test_a_rerun_runs_only_what_is_not_done(spec_file, dask_run, tmp_path):
     assert len(more.executed) == 3 and len(more.rows) == 9
     assert all(row["forcing.delta2_A"] == 1.5 for row in more.rows
                if row["point"] in more.executed)
+
+
+def test_a_scheduler_and_a_worker_started_elsewhere(spec_file, dask_run, tmp_path):
+    """--scheduler: `dask scheduler` and `dask worker` started in a folder where this project's
+    Python code is not importable (the point function travels by value)."""
+    dask = Path(sys.executable).parent / "dask"
+    sched_file = tmp_path / "scheduler.json"
+    quiet = {"cwd": tmp_path, "stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    procs = [subprocess.Popen([str(dask), "scheduler", "--scheduler-file", str(sched_file),
+                               "--host", "127.0.0.1", "--port", "0", "--no-dashboard"], **quiet)]
+    try:
+        for _ in range(300):
+            if sched_file.is_file() and sched_file.read_text().strip():
+                break
+            time.sleep(0.1)
+        address = json.loads(sched_file.read_text())["address"]
+        procs.append(subprocess.Popen([str(dask), "worker", address, "--nworkers", "1",
+                                       "--nthreads", "1", "--no-dashboard"], **quiet))
+        r = sweep.run_sweep(sweep.Spec.load(spec_file), tmp_path / "remote.parquet",
+                            scheduler=address, progress_display=False)
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            p.wait(timeout=60)
+    assert len(r.executed) == 6
+    assert without_wall(r.rows) == without_wall(dask_run[1].rows)
 
 
 def test_the_command_line_and_the_runner_summary(spec_file, tmp_path, rust_runner):

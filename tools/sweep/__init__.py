@@ -378,7 +378,14 @@ def run_sweep(spec: Spec, out: str | Path, *, workers: int = 2, scheduler: str |
         if progress_display and todo:
             print()
     else:
+        import cloudpickle
         from dask.distributed import Client, LocalCluster, as_completed, progress
+
+        # run_point travels by value: a scheduler and workers started elsewhere need dask
+        # and tomli-w, not this module on their path. (dask pickles a task with pickle,
+        # by reference, unless that fails: the lambda makes it use cloudpickle.)
+        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+        task = lambda *a: run_point(*a)  # noqa: E731
 
         cluster = None
         if scheduler:
@@ -391,7 +398,7 @@ def run_sweep(spec: Spec, out: str | Path, *, workers: int = 2, scheduler: str |
             # Unique keys: a long-lived scheduler may still know an earlier run's.
             points = {f"sweep-point-{pid}-{os.urandom(3).hex()}": (i, pid, p)
                       for i, pid, p in todo}
-            futures = [client.submit(run_point, *args(p), key=key, pure=False)
+            futures = [client.submit(task, *args(p), key=key, pure=False)
                        for key, (_, _, p) in points.items()]
 
             def collect():
