@@ -149,31 +149,29 @@ pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Res
     })
 }
 
-/// Run many cases on two threads, in order.
+/// Run many cases on all cores (rayon), in order, with a progress bar on the terminal.
 pub fn par_runs(
     fmu: &Fmu,
     cases: &[Scenario],
     lyapunov: bool,
     tol_factor: f64,
 ) -> Result<Vec<Run>, String> {
-    let mut out: Vec<(usize, Result<Run, String>)> = std::thread::scope(|s| {
-        let hs: Vec<_> = (0..2)
-            .map(|k| {
-                s.spawn(move || {
-                    cases
-                        .iter()
-                        .enumerate()
-                        .skip(k)
-                        .step_by(2)
-                        .map(|(i, c)| (i, run_fmu(fmu, c, lyapunov, tol_factor)))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        hs.into_iter()
-            .flat_map(|h| h.join().expect("worker thread"))
-            .collect()
-    });
-    out.sort_by_key(|p| p.0);
-    out.into_iter().map(|p| p.1).collect()
+    use indicatif::{ProgressBar, ProgressStyle};
+    use rayon::prelude::*;
+    let bar = ProgressBar::new(cases.len() as u64);
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} (eta {eta})")
+    {
+        bar.set_style(style);
+    }
+    let out: Vec<Result<Run, String>> = cases
+        .par_iter()
+        .map(|c| {
+            let r = run_fmu(fmu, c, lyapunov, tol_factor);
+            bar.inc(1);
+            r
+        })
+        .collect();
+    bar.finish_and_clear();
+    out.into_iter().collect()
 }

@@ -300,7 +300,15 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
     let mut sys = scenario_system(fmu, sc, opts.interface)?;
     let cs = opts.interface == Interface::CoSimulation;
     initialize(&mut sys, 0.0, sc.stop_time, cs.then_some(sc.rtol))?;
-    let mut rec = Recorder::all(&sys);
+    let mut rec = match &sc.outputs {
+        Some(names) => Recorder::with(
+            names
+                .iter()
+                .map(|n| (n.clone(), format!("{COMPONENT}.{n}")))
+                .collect(),
+        ),
+        None => Recorder::all(&sys),
+    };
     let plan = instants(sc, cs);
     if cs {
         if opts.lyapunov {

@@ -8,6 +8,7 @@
 //! rtol = 1e-8               # default 1e-8
 //! atol = 1e-10              # default 1e-10
 //! fmu = "target/fmu/OrigamiRobot.fmu"   # optional, relative to the project root
+//! outputs = ["x_G", "y_G"]  # optional: the recorded columns (default: every input, state, output)
 //! [parameters]              # any parameter of the FMU, by name (Integer ones as whole numbers)
 //! [start]                   # start values of states or other variables
 //! [inputs]                  # a number, or { offset, sines = [[a, omega, phase]], ramps = [[t0, t1, rise]], steps = [[t, height]] }
@@ -37,6 +38,8 @@ struct File {
     name: String,
     #[serde(default)]
     fmu: Option<String>,
+    #[serde(default)]
+    outputs: Option<Vec<String>>,
     stop_time: f64,
     output_interval: f64,
     #[serde(default = "default_rtol")]
@@ -185,6 +188,10 @@ pub struct Scenario {
     pub name: String,
     /// The FMU file, relative to the project root (None: the robot).
     pub fmu: Option<String>,
+    /// The recorded columns besides the time (None: every input, state and output). Leaving
+    /// out the costly outputs (the robot's contact forces) makes a run with fine output
+    /// cheaper.
+    pub outputs: Option<Vec<String>>,
     pub stop_time: f64,
     pub output_interval: f64,
     pub rtol: f64,
@@ -309,6 +316,7 @@ impl Scenario {
             asymmetry: a.asymmetry,
             lyapunov_d0: a.lyapunov_d0.unwrap_or(LYAPUNOV_D0),
             sections,
+            outputs: f.outputs,
         };
         sc.validate()?;
         Ok(sc)

@@ -113,8 +113,12 @@ fn run_scenario(
         match o.interface {
             Interface::ModelExchange => {
                 let s = r.stats;
+                let method = match origami_robot::integrate::method_for(case.rtol) {
+                    origami_robot::integrate::Method::Dopri5 => "DOPRI5",
+                    origami_robot::integrate::Method::Dop853 => "DOP853",
+                };
                 println!(
-                    "  integrator (DOPRI5)    = {} steps accepted, {} rejected, {} discarded, {} evaluations",
+                    "  integrator ({method})    = {} steps accepted, {} rejected, {} discarded, {} evaluations",
                     s.accepted, s.rejected, s.discarded, s.evaluations
                 );
             }
