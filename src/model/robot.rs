@@ -18,7 +18,11 @@ use super::params::{DriveMode, RobotParams};
 use super::sma::{BiasSpring, SmaSpring};
 use super::state::{idx, Inputs, StateVec, NX};
 use super::wheel::{Wheel, WheelInertia, WheelShape};
-use num_dual::Dual;
+use nalgebra::{Const, SVector, U1};
+use num_dual::{Derivative, DualVec};
+
+/// A forward dual number with two directions (R_A and R_B).
+type D2<S> = DualVec<S, Real, Const<2>>;
 
 /// Quantities computed along with the derivatives.
 #[derive(Debug, Clone, Copy)]
@@ -179,36 +183,44 @@ impl Robot {
         let wa = self.wheel.shape(r_a, u.t_a);
         let wb = self.wheel.shape(r_b, u.t_b);
 
-        // Reduced mass matrix and its partial derivatives in R_A and R_B (forward duals).
-        let lift = |w: &WheelShape<S>, seed: bool| -> WheelInertia<Dual<S, Real>> {
+        // Reduced mass matrix and its partial derivatives in R_A and R_B: one evaluation on a
+        // two-direction forward dual (eps[0] along R_A, eps[1] along R_B).
+        let seed = |v: S, dv: S, k: usize| -> D2<S> {
+            let mut e = [S::zero(), S::zero()];
+            e[k] = dv;
+            DualVec::new(v, Derivative::some(SVector::from(e)))
+        };
+        let lift = |w: &WheelShape<S>, k: usize| -> WheelInertia<D2<S>> {
             let i = &w.inertia;
-            let e = |v: S, dv: S| Dual::new(v, if seed { dv } else { S::zero() });
             WheelInertia {
-                i1: e(i.i1, i.i1_r),
-                i1_r: Dual::from_re(i.i1_r),
-                i2: e(i.i2, i.i2_r),
-                i2_r: Dual::from_re(i.i2_r),
-                mu: e(i.mu, i.mu_r),
-                mu_r: Dual::from_re(i.mu_r),
+                i1: seed(i.i1, i.i1_r, k),
+                i1_r: DualVec::from_re(i.i1_r),
+                i2: seed(i.i2, i.i2_r, k),
+                i2_r: DualVec::from_re(i.i2_r),
+                mu: seed(i.mu, i.mu_r, k),
+                mu_r: DualVec::from_re(i.mu_r),
             }
         };
-        let ba = self.blocks(
-            Dual::new(r_a, S::one()),
-            Dual::from_re(r_b),
-            &lift(&wa, true),
-            &lift(&wb, false),
+        let bl = self.blocks(
+            seed(r_a, S::one(), 0),
+            seed(r_b, S::one(), 1),
+            &lift(&wa, 0),
+            &lift(&wb, 1),
         );
-        let bb = self.blocks(
-            Dual::from_re(r_a),
-            Dual::new(r_b, S::one()),
-            &lift(&wa, false),
-            &lift(&wb, true),
-        );
-        let re3 = |a: &[Dual<S, Real>; 3]| [a[0].re, a[1].re, a[2].re];
-        let da3 = |a: &[Dual<S, Real>; 3]| [a[0].eps, a[1].eps, a[2].eps];
-        let (m, n) = (re3(&ba.m), re3(&ba.n));
-        let (m_a, n_a, m_b, n_b) = (da3(&ba.m), da3(&ba.n), da3(&bb.m), da3(&bb.n));
-        let (g_a, g_b) = (ba.g_a.re, ba.g_b.re);
+        let eps = |e: &D2<S>| -> [S; 2] {
+            let d = e.eps.clone().unwrap_generic(Const::<2>, U1);
+            [d[0], d[1]]
+        };
+        let re3 = |a: &[D2<S>; 3]| [a[0].re, a[1].re, a[2].re];
+        let da3 = |a: &[D2<S>; 3]| {
+            let [e0, e1, e2] = [eps(&a[0]), eps(&a[1]), eps(&a[2])];
+            ([e0[0], e1[0], e2[0]], [e0[1], e1[1], e2[1]])
+        };
+        let (m, n) = (re3(&bl.m), re3(&bl.n));
+        let ((m_a, m_b), (n_a, n_b)) = (da3(&bl.m), da3(&bl.n));
+        let (g_a, g_b) = (bl.g_a.re, bl.g_b.re);
+        let ([sigma_a, sigma_b], [h_a, h_b]) = (eps(&bl.sigma), eps(&bl.h));
+        let ([g_a_a, g_a_b], [g_b_a, g_b_b]) = (eps(&bl.g_a), eps(&bl.g_b));
         let (v, om, rad, rbd) = (nu[0], nu[1], nu[2], nu[3]);
         let roll = roll_geometry(r_a, r_b, p.chassis.d);
         let s = roll.sin_theta;
@@ -220,9 +232,9 @@ impl Robot {
         let omega_b = v * inv_b + g_b * om;
         let p_phi_a = wa.inertia.i2 * (omega_a - om * s);
         let p_phi_b = wb.inertia.i2 * (omega_b - om * s);
-        let p_lat = (ba.sigma.eps * rad + bb.sigma.eps * rbd) * self.m_t;
-        let big_g_a = p_phi_a * ba.g_a.eps + p_phi_b * ba.g_b.eps;
-        let big_g_b = p_phi_a * bb.g_a.eps + p_phi_b * bb.g_b.eps;
+        let p_lat = (sigma_a * rad + sigma_b * rbd) * self.m_t;
+        let big_g_a = p_phi_a * g_a_a + p_phi_b * g_b_a;
+        let big_g_b = p_phi_a * g_a_b + p_phi_b * g_b_b;
 
         // Mdot nu - dT/dr (block by block).
         let mv = |mm: [S; 3], a: S, b: S| [mm[0] * a + mm[1] * b, mm[1] * a + mm[2] * b];
@@ -256,8 +268,8 @@ impl Robot {
         let q_v0 = -(omega_a * inv_a + omega_b * inv_b) * xi_w;
         let q_om0 = -(omega_a * g_a + omega_b * g_b) * xi_w;
         let m_t_g = self.m_t * p.g;
-        let q_a = u.f_a - rad * p.xi - wa.force_r - ba.h.eps * m_t_g;
-        let q_b = u.f_b - rbd * p.xi - wb.force_r - bb.h.eps * m_t_g;
+        let q_a = u.f_a - rad * p.xi - wa.force_r - h_a * m_t_g;
+        let q_b = u.f_b - rbd * p.xi - wb.force_r - h_b * m_t_g;
 
         let rhs_v0 = q_v0 - cv[0] - br_v;
         let rhs_om0 = q_om0 - cv[1] - br_om;
