@@ -37,6 +37,10 @@ pub struct CellGeometry {
     b_m: Real,
     /// atan(1/4): phase of the same.
     chi: Real,
+    /// sin(pi/8)/a, a/tan(pi/8), 7.5 b/sqrt(17): constants of the closed form of L2.
+    sin_pi8_a: Real,
+    a_tan_pi8: Real,
+    b_q: Real,
     /// Fully closed: the end ring closes (R1 = 0), R = a [m].
     pub r_closed: Real,
     /// Fully open: the chain of Eqs. 2-6 stops existing [m].
@@ -52,6 +56,9 @@ impl CellGeometry {
             tan_pi8: (PI / 8.0).tan(),
             b_m: p.b * 17.0_f64.sqrt() / 2.0,
             chi: 0.25_f64.atan(),
+            sin_pi8_a: (PI / 8.0).sin() / p.a,
+            a_tan_pi8: p.a / (PI / 8.0).tan(),
+            b_q: 7.5 * p.b / 17.0_f64.sqrt(),
             r_closed: p.a,
             r_open: p.a / (PI / 8.0).sin(),
         };
@@ -152,11 +159,38 @@ impl CellGeometry {
         }
     }
 
-    /// L2(R) and its first two derivatives dL2/dR, d2L2/dR2, exact (third-order dual numbers),
-    /// for any scalar type S (so that they can be differentiated once more).
+    /// L2(R) alone, the chain of [`CellGeometry::shape`] in closed form without its angles:
+    /// sin(theta_c) = L1/(2a) and cos(theta_c) = sqrt(1 - sin^2) (theta_c in [0, pi/2]);
+    /// with A = cos(theta_c) tan(lambda), alpha = pi/2 - 2 atan(A) has cos(alpha) =
+    /// 2A/(1 + A^2) and sin(alpha) = (1 - A^2)/(1 + A^2); beta + chi = asin(y) with
+    /// y = (R2 - r)/b_m has cos = sqrt(1 - y^2), and with cos(chi) = 4/sqrt(17),
+    /// sin(chi) = 1/sqrt(17), Eq. 1 becomes
+    /// L2 = b sin(alpha) + (7.5 b/sqrt(17)) sqrt(1 - y^2) + (8/17)(R2 - r).
+    /// Only square roots and one division: no trigonometry (no range check).
+    #[inline]
+    pub fn l2<S: Scalar>(&self, r: S) -> S {
+        let p = &self.p;
+        let one = S::one();
+        let st = r * self.sin_pi8_a;
+        let ct = (one - st * st).sqrt();
+        let big_a = ct * self.tan_lambda;
+        let a2 = big_a * big_a;
+        let den = (one + a2).recip();
+        let cos_alpha = big_a * den * 2.0;
+        let sin_alpha = (one - a2) * den;
+        let r1 = st * self.a_tan_pi8 - ct * p.a;
+        let r2_r = r1 + cos_alpha * p.b - p.r;
+        let y = r2_r / self.b_m;
+        sin_alpha * p.b + (one - y * y).sqrt() * self.b_q + r2_r * (8.0 / 17.0)
+    }
+
+    /// L2(R) and its first two derivatives dL2/dR, d2L2/dR2, exact (third-order dual numbers
+    /// on the closed form [`CellGeometry::l2`]), for any scalar type S (so that they can be
+    /// differentiated once more).
+    #[inline]
     pub fn l2_derivatives<S: Scalar>(&self, r: S) -> [S; 3] {
         let x = Dual3::new(r, S::one(), S::zero(), S::zero());
-        let l2 = self.shape(x).l2;
+        let l2 = self.l2(x);
         [l2.re, l2.v1, l2.v2]
     }
 }
@@ -175,5 +209,22 @@ mod tests {
             "r_open = {}",
             g.r_open
         );
+    }
+
+    #[test]
+    fn closed_form_l2_equals_the_chain_with_its_angles() {
+        // L2 and its first two derivatives from the closed form against third-order duals
+        // through the angles of Eqs. 1-6 (CellGeometry::shape), across the whole range.
+        let g = CellGeometry::new(OrigamiCellParams::default()).unwrap();
+        let n = 200;
+        for i in 1..n {
+            let r = g.r_closed + (g.r_open - g.r_closed) * i as Real / n as Real;
+            let chain = g.shape(Dual3::new(r, 1.0, 0.0, 0.0)).l2;
+            let [l2, l2_r, l2_rr] = g.l2_derivatives(r);
+            let close = |a: Real, b: Real| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+            assert!(close(l2, chain.re), "L2 {l2} vs {} at R = {r}", chain.re);
+            assert!(close(l2_r, chain.v1), "L2' {l2_r} vs {} at R = {r}", chain.v1);
+            assert!(close(l2_rr, chain.v2), "L2'' {l2_rr} vs {} at R = {r}", chain.v2);
+        }
     }
 }
