@@ -223,8 +223,16 @@ mod tests {
             let [l2, l2_r, l2_rr] = g.l2_derivatives(r);
             let close = |a: Real, b: Real| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
             assert!(close(l2, chain.re), "L2 {l2} vs {} at R = {r}", chain.re);
-            assert!(close(l2_r, chain.v1), "L2' {l2_r} vs {} at R = {r}", chain.v1);
-            assert!(close(l2_rr, chain.v2), "L2'' {l2_rr} vs {} at R = {r}", chain.v2);
+            assert!(
+                close(l2_r, chain.v1),
+                "L2' {l2_r} vs {} at R = {r}",
+                chain.v1
+            );
+            assert!(
+                close(l2_rr, chain.v2),
+                "L2'' {l2_rr} vs {} at R = {r}",
+                chain.v2
+            );
         }
     }
 }

@@ -43,11 +43,11 @@ pub(super) struct Blocks<E> {
     pub(super) m: [E; 3],
     /// (R_A_dot, R_B_dot) block n11, n12, n22.
     pub(super) n: [E; 3],
-    sigma: E,
+    /// The roll geometry the blocks were evaluated with.
+    roll: RollGeometry<E>,
     /// S_Omega components along phi_A and phi_B: -w/R_A and +w/R_B.
     g_a: E,
     g_b: E,
-    h: E,
 }
 
 /// The robot model with everything that depends only on parameters precomputed.
@@ -149,10 +149,9 @@ impl Robot {
         Blocks {
             m: [m11, m12, m22],
             n: [n11, n12, n22],
-            sigma: rg.sigma,
+            roll: rg,
             g_a,
             g_b,
-            h: rg.h,
         }
     }
 
@@ -219,10 +218,21 @@ impl Robot {
         let (m, n) = (re3(&bl.m), re3(&bl.n));
         let ((m_a, m_b), (n_a, n_b)) = (da3(&bl.m), da3(&bl.n));
         let (g_a, g_b) = (bl.g_a.re, bl.g_b.re);
-        let ([sigma_a, sigma_b], [h_a, h_b]) = (eps(&bl.sigma), eps(&bl.h));
+        let ([sigma_a, sigma_b], [h_a, h_b]) = (eps(&bl.roll.sigma), eps(&bl.roll.h));
         let ([g_a_a, g_a_b], [g_b_a, g_b_b]) = (eps(&bl.g_a), eps(&bl.g_b));
         let (v, om, rad, rbd) = (nu[0], nu[1], nu[2], nu[3]);
-        let roll = roll_geometry(r_a, r_b, p.chassis.d);
+        // The real parts of the dual roll geometry are the f64 roll geometry, bit for bit.
+        let rg = &bl.roll;
+        let roll = RollGeometry {
+            theta: rg.theta.re,
+            sin_theta: rg.sin_theta.re,
+            cos_theta: rg.cos_theta.re,
+            w: rg.w.re,
+            sigma: rg.sigma.re,
+            h: rg.h.re,
+            theta_a: rg.theta_a.re,
+            theta_b: rg.theta_b.re,
+        };
         let s = roll.sin_theta;
 
         // Spin rates (Eqs. 15-16) and the momenta conjugate to the constrained directions.
