@@ -207,7 +207,7 @@ impl Robot {
             &lift(&wb, 1),
         );
         let eps = |e: &D2<S>| -> [S; 2] {
-            let d = e.eps.clone().unwrap_generic(Const::<2>, U1);
+            let d = e.eps.unwrap_generic(Const::<2>, U1);
             [d[0], d[1]]
         };
         let re3 = |a: &[D2<S>; 3]| [a[0].re, a[1].re, a[2].re];
