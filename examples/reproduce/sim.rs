@@ -75,6 +75,16 @@ pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Res
     {
         return Err("the FMU's states are not the robot's (x, y, Phi, R_A, ...)".into());
     }
+    // The paper's runs lift the wheels almost at once: the reproduction reports that in its
+    // contact audit (`-- contact`), not as a warning per run, unless a scenario says.
+    let mut quiet;
+    let sc = if sc.parameter("lift_off").is_none() {
+        quiet = sc.clone();
+        quiet.set_parameter("lift_off", 1.0);
+        &quiet
+    } else {
+        sc
+    };
     let r = master_run::run(
         fmu,
         sc,

@@ -310,7 +310,7 @@ impl FmuModel for RobotFmu {
             .outputs_with(&state_of(at.x), &inputs_of(at.u), derived)
     }
 
-    /// The floor's reactions (docs/MODEL.md §6b): about 47 evaluations of the derivatives.
+    /// The floor's reactions (docs/MODEL.md §6b): about 80 evaluations of the derivatives (11 µs).
     fn costly_outputs(
         &self,
         at: &At,

@@ -566,7 +566,7 @@ pub static VARIABLES: &[V] = &[
         "Largest wheel radius (fully open origami cell)",
         |r| r.cell().r_open
     ),
-    // The floor's reactions (computed only when requested: about 47 evaluations).
+    // The floor's reactions (computed only when requested: about 80 evaluations).
     costly!(
         "N_A",
         "N",
