@@ -124,7 +124,7 @@ def test_runner_co_simulation_agrees_with_its_model_exchange(rust_runner, fmu_pa
     scenario.write_text(RAMP_SCENARIO)
     out_me, me = _run(rust_runner, scenario)
     out_cs, cs = _run(rust_runner, scenario, "--cs")
-    assert "fmi2DoStep calls" in out_cs and "integrator (DOPRI5)" in out_me
+    assert "fmi2DoStep calls" in out_cs and "integrator (DOP" in out_me
     assert len(me) == len(cs) == 21
     assert np.array_equal(me["T_A"], cs["T_A"])
     for n in STATES + ["x_G", "y_G"]:

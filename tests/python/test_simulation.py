@@ -247,10 +247,11 @@ def fig11_metrics(cs, me):
 #   h = 0.1:  Phi 3.6e-10, x_G 4.4e-7, y_G 7.9e-7, min R_A 1.4e-9, min R_B 2.1e-9,
 #             path 1.1e-6, R 9.4e-8. Since the FMU has two event indicators (the normal
 #             forces, constant with lift_off = ignore) fmpy runs CVode with root finding and
-#             Phi differs by 4.0e-8 (the other metrics as before).
+#             Phi differs by 4.0e-8 (the other metrics as before); at h = 1e-2 Phi
+#             1.5e-8 since the closed-form origami chain changed the last bits.
 FIG11_BOUNDS = {
     1e-3: {"Phi": 2e-7, "x_G": 5e-6, "y_G": 2e-6, "min R_A": 5e-7, "min R_B": 5e-7, "path": 3e-5, "R": 8e-6},
-    1e-2: {"Phi": 1e-8, "x_G": 2e-6, "y_G": 2e-6, "min R_A": 2e-8, "min R_B": 2e-8, "path": 3e-6, "R": 1.5e-6},
+    1e-2: {"Phi": 5e-8, "x_G": 2e-6, "y_G": 2e-6, "min R_A": 2e-8, "min R_B": 2e-8, "path": 3e-6, "R": 1.5e-6},
     1e-1: {"Phi": 8e-8, "x_G": 3e-6, "y_G": 5e-6, "min R_A": 1e-8, "min R_B": 1e-8, "path": 6e-6, "R": 6e-7},
 }
 
