@@ -1,21 +1,18 @@
 //! DOP853 against the 5(4) pair on the robot: the Fig. 25 scenario (speed-driven, forcing
 //! 10 sin 200t + δ2 sin 300t) through the Model Exchange master and the packed FMU.
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::OnceLock;
 
 use origami_robot::integrate::{Integrator, Method, Options, Stats};
 use origami_robot::master::run::scenario_system;
 use origami_robot::master::{initialize, Fmu, Interface, MeSim, Scenario};
 
+mod common;
+
 fn fmu() -> &'static Fmu {
     static F: OnceLock<Fmu> = OnceLock::new();
     F.get_or_init(|| {
-        let dir: PathBuf = origami_robot::packaging::default_fmu_dir()
-            .expect("target dir")
-            .with_file_name("fmu-dop853-test");
-        let path = origami_robot::packaging::build_fmu::<origami_robot::robot_fmu::RobotFmu>(&dir)
-            .unwrap_or_else(|e| panic!("{e}"));
-        Fmu::load(&path).unwrap_or_else(|e| panic!("{e}"))
+        Fmu::load(&common::packed::pack("fmu-dop853-test")).unwrap_or_else(|e| panic!("{e}"))
     })
 }
 

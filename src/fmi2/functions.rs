@@ -554,13 +554,11 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
                     }
                 }
                 // A negative event indicator: the model warns, or the run ends here.
-                let warned = inst.warned.iter().filter(|w| **w).count();
-                if let Some(message) = inst.check_indicators()? {
-                    inst.log(fmi2Status::fmi2Warning, &message);
+                let checked = inst.check_indicators()?;
+                if checked.stop {
                     *terminate = fmi2True;
-                    return Ok(fmi2Status::fmi2Warning);
                 }
-                if inst.warned.iter().filter(|w| **w).count() > warned {
+                if checked.logged {
                     return Ok(fmi2Status::fmi2Warning);
                 }
                 OK

@@ -189,6 +189,14 @@ pub struct Cache<M: FmuModel> {
     pub output_evaluations: u64,
 }
 
+/// What [`Instance::check_indicators`] found: the model ends the run here, something was
+/// logged (the call returns fmi2Warning).
+#[derive(Default, Clone, Copy)]
+pub struct Checked {
+    pub stop: bool,
+    pub logged: bool,
+}
+
 /// The values an instance returns to at fmi2Reset.
 pub struct Start<M: FmuModel> {
     pub params: M::Params,
@@ -422,11 +430,12 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// After an accepted point: the model's reaction to negative event indicators. A warning
-    /// is logged once per run and indicator; a stop is returned (with its message) for the
-    /// caller to end the run.
-    pub fn check_indicators(&mut self) -> Result<Option<String>, Problem> {
+    /// is logged once per run and indicator, a stop is logged and returned for the caller to
+    /// end the run.
+    pub fn check_indicators(&mut self) -> Result<Checked, Problem> {
+        let mut checked = Checked::default();
         if self.z.is_empty() {
-            return Ok(None);
+            return Ok(checked);
         }
         let mut z = std::mem::take(&mut self.z);
         let r = self.event_indicators(&mut z);
@@ -452,10 +461,12 @@ impl<M: FmuModel> Instance<M> {
                 }
             }
         }
-        for m in &warnings {
+        for m in warnings.iter().chain(&stop) {
             self.log(fmi2Status::fmi2Warning, m);
         }
-        Ok(stop)
+        checked.logged = !warnings.is_empty() || stop.is_some();
+        checked.stop = stop.is_some();
+        Ok(checked)
     }
 
     /// The costly outputs at the current point, computed at most once per change and only

@@ -390,13 +390,11 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         // A state event (or any event) where an indicator is negative: warn or stop.
-        let warned = self.warned.iter().filter(|w| **w).count();
-        if let Some(message) = self.check_indicators()? {
-            self.log(fmi2Status::fmi2Warning, &message);
+        let checked = self.check_indicators()?;
+        if checked.stop {
             info.terminateSimulation = fmi2True;
-            status = fmi2Status::fmi2Warning;
         }
-        if self.warned.iter().filter(|w| **w).count() > warned {
+        if checked.logged {
             status = fmi2Status::fmi2Warning;
         }
         Ok(status)

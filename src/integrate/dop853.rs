@@ -108,11 +108,7 @@ impl Dop853 {
     /// Set the next trial step; non-positive or non-finite values fall back to the initial
     /// step.
     pub fn set_next_step(&mut self, h: f64) {
-        self.h = if h.is_finite() && h > 0.0 {
-            h
-        } else {
-            self.options.h_init
-        };
+        self.h = super::dopri5::trial_step(h, self.options.h_init);
     }
 
     /// Integrate from (t, x) to exactly t_end, updating both.
@@ -132,10 +128,7 @@ impl Dop853 {
     /// Whether `t_end` is so close to `t` that no step can be taken in between (a few ulps,
     /// or less than the smallest step).
     pub fn same_instant(&self, t: f64, t_end: f64) -> bool {
-        let gap = t_end - t;
-        gap.is_finite()
-            && (gap <= 8.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(1.0)
-                || gap < self.options.h_min)
+        super::dopri5::same_instant(t, t_end, self.options.h_min)
     }
 
     /// One accepted step from (t, x), at most to `t_limit` (landing exactly on it when the
@@ -152,10 +145,8 @@ impl Dop853 {
         let mut last_discard = None;
         let mut just_rejected = false;
         if !self.fsal {
-            self.eval(sys, *t, x, 0).map_err(|e| Failure::Fatal {
-                t: *t,
-                message: format!("the initial point is not acceptable: {}", message(e)),
-            })?;
+            self.eval(sys, *t, x, 0)
+                .map_err(|e| super::dopri5::fatal_or_discard_at_start(*t, e))?;
             self.fsal = true;
         }
         if self.same_instant(*t, t_limit) {
@@ -199,7 +190,7 @@ impl Dop853 {
                     self.stats.accepted += 1;
                     sys.accepted(t_new, x).map_err(|e| Failure::Fatal {
                         t: t_new,
-                        message: message(e),
+                        message: super::dopri5::eval_message(e),
                     })?;
                     let fac = step_factor(err, true);
                     let fac = if just_rejected { fac.min(1.0) } else { fac };
@@ -427,11 +418,5 @@ impl Dop853 {
         let deno = if deno > 0.0 { deno } else { 1.0 };
         let err = h * sum5 / (x.len().max(1) as f64 * deno).sqrt();
         Ok(if err.is_finite() { err } else { f64::INFINITY })
-    }
-}
-
-fn message(e: EvalError) -> String {
-    match e {
-        EvalError::Discard(m) | EvalError::Fatal(m) => m,
     }
 }

@@ -194,11 +194,7 @@ impl Dopri5 {
     /// Set the next trial step (restoring a saved integrator); non-positive or non-finite
     /// values fall back to the initial step.
     pub fn set_next_step(&mut self, h: f64) {
-        self.h = if h.is_finite() && h > 0.0 {
-            h
-        } else {
-            self.options.h_init
-        };
+        self.h = trial_step(h, self.options.h_init);
     }
 
     /// Integrate from (t, x) to exactly t_end, updating both.
@@ -218,10 +214,7 @@ impl Dopri5 {
     /// Whether `t_end` is so close to `t` that no step can be taken in between (a few ulps,
     /// or less than the smallest step): such an instant is the same instant.
     pub fn same_instant(&self, t: f64, t_end: f64) -> bool {
-        let gap = t_end - t;
-        gap.is_finite()
-            && (gap <= 8.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(1.0)
-                || gap < self.options.h_min)
+        same_instant(t, t_end, self.options.h_min)
     }
 
     /// One accepted step from (t, x), at most to `t_limit` (landing exactly on it when the
@@ -462,16 +455,34 @@ impl Dopri5 {
     }
 }
 
-fn eval_message(e: EvalError) -> String {
+pub(super) fn eval_message(e: EvalError) -> String {
     match e {
         EvalError::Discard(m) | EvalError::Fatal(m) => m,
     }
 }
 
-fn fatal_or_discard_at_start(t: f64, e: EvalError) -> Failure {
+/// A refused first evaluation: the integration cannot start (both pairs).
+pub(super) fn fatal_or_discard_at_start(t: f64, e: EvalError) -> Failure {
     Failure::Fatal {
         t,
         message: format!("the initial point is not acceptable: {}", eval_message(e)),
+    }
+}
+
+/// Whether `t_end` is so close to `t` that no step can be taken in between (a few ulps, or
+/// less than the smallest step `h_min`): such an instant is the same instant (both pairs).
+pub(super) fn same_instant(t: f64, t_end: f64, h_min: f64) -> bool {
+    let gap = t_end - t;
+    gap.is_finite()
+        && (gap <= 8.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(1.0) || gap < h_min)
+}
+
+/// A trial step to restore: non-positive or non-finite values fall back to `h_init`.
+pub(super) fn trial_step(h: f64, h_init: f64) -> f64 {
+    if h.is_finite() && h > 0.0 {
+        h
+    } else {
+        h_init
     }
 }
 
