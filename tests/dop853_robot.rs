@@ -61,14 +61,22 @@ fn fig25_with_both_pairs() {
     let (s5, x5) = run(Integrator::dopri5, 1e-10, 0.1);
     let (s8, x8) = run(dop853, 1e-10, 0.1);
     let (s8d, x8d) = run(Integrator::dop853, 1e-10, 0.1);
-    let (g5, g8) = (gap(&x5, &reference), gap(&x8, &reference));
-    println!("dopri5 {s5:?} gap {g5:.1e}\ndop853 {s8:?} gap {g8:.1e}\n+dense {s8d:?}");
+    let (g5, g8, g8d) = (
+        gap(&x5, &reference),
+        gap(&x8, &reference),
+        gap(&x8d, &reference),
+    );
+    println!(
+        "dopri5 {s5:?} gap {g5:.1e}\ndop853 {s8:?} gap {g8:.1e}\n+dense {s8d:?} gap {g8d:.1e}"
+    );
     assert!(g5 < 1e-8 && g8 < 1e-8, "{g5:e} {g8:e}");
     assert!(gap(&x5, &x8) < 2e-8);
-    // The dense output changes the evaluations, not the steps.
-    assert_eq!(x8d, x8);
-    assert_eq!(s8d.accepted, s8.accepted);
-    assert_eq!(s8d.evaluations - s8.evaluations, 4 * s8.accepted);
+    // With the 7th-order dense output the master takes the output points from it instead of
+    // landing on them: fewer steps (measured 95 against 119), fewer evaluations, the same
+    // accuracy (measured 2.6e-10).
+    assert!(g8d < 1e-8, "{g8d:e}");
+    assert!(s8d.accepted < s8.accepted, "{s8d:?} {s8:?}");
+    assert!(s8d.evaluations < s8.evaluations, "{s8d:?} {s8:?}");
     assert!(s8.evaluations * 3 < s5.evaluations * 2, "{s8:?} {s5:?}");
     // At the scenario's own tolerance (1e-8) the master keeps the 5(4) pair.
     assert_eq!(origami_robot::integrate::method_for(1e-8), Method::Dopri5);

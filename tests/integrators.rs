@@ -150,6 +150,11 @@ fn dense_output_is_seventh_order_inside_every_step() {
             let (t0, x0) = (t, x);
             ig.step(&mut Oscillator, &mut t, &mut x, 4.0).unwrap();
             assert_eq!(ig.dense_interval(), (t0, t));
+            // Prepared once (3 evaluations), then any number of points.
+            let before = ig.stats.evaluations;
+            ig.prepare_dense(&mut Oscillator).unwrap();
+            ig.prepare_dense(&mut Oscillator).unwrap();
+            assert_eq!(ig.stats.evaluations, before + 3);
             ig.dense(t, &mut y);
             assert!(
                 (y[0] - x[0]).abs() + (y[1] - x[1]).abs() < 1e-15,
@@ -172,15 +177,21 @@ fn dense_output_is_seventh_order_inside_every_step() {
     // Local error O(h^8): order 8 measured, at least 7 asked (the extension is 7th order).
     assert!(p1 > 6.8 && p2 > 6.8, "{worst:?}: {p1} {p2}");
     assert!(p1 < 9.0 && p2 < 9.0, "{worst:?}: {p1} {p2}");
-    // Without the 3 extra stages the interpolant is the cubic Hermite one: O(h^4) local.
-    let mut ig = Dop853::new(2, fixed(0.4));
-    ig.set_dense_output(false);
-    let (mut t, mut x) = (0.0, [1.0, 0.0]);
-    ig.step(&mut Oscillator, &mut t, &mut x, 4.0).unwrap();
-    let mut y = [0.0; 2];
-    ig.dense(0.2, &mut y);
-    let e = (y[0] - 0.2f64.cos()).abs();
-    assert!(e > 1e-6 && e < 1e-3, "Hermite {e:e}");
+    // Without the 3 extra stages the interpolant is the cubic Hermite one: O(h^4) local;
+    // the same before `prepare_dense`, and when the dense output is off it stays so.
+    for off in [true, false] {
+        let mut ig = Dop853::new(2, fixed(0.4));
+        ig.set_dense_output(!off);
+        let (mut t, mut x) = (0.0, [1.0, 0.0]);
+        ig.step(&mut Oscillator, &mut t, &mut x, 4.0).unwrap();
+        if off {
+            ig.prepare_dense(&mut Oscillator).unwrap();
+        }
+        let mut y = [0.0; 2];
+        ig.dense(0.2, &mut y);
+        let e = (y[0] - 0.2f64.cos()).abs();
+        assert!(e > 1e-6 && e < 1e-3, "Hermite {e:e}");
+    }
 }
 
 /// Under error control: the error falls with the tolerance, energy and angular momentum of
@@ -379,17 +390,28 @@ fn a_fatal_error_stops() {
     assert!(t <= 0.3 && (x[0] - t).abs() < 1e-12, "{t} {x:?}");
 }
 
-/// Counts per step: 12 new evaluations, 16 with the dense output; a rejected trial costs 11.
+/// Counts per step: 12 new evaluations, 15 for a step whose dense output is asked for (the
+/// 3 extra stages, only then); a rejected trial costs 11.
 #[test]
 fn evaluations_per_step() {
-    for (dense, per_step) in [(true, 16), (false, 12)] {
+    for (dense, per_step) in [(true, 15), (false, 12)] {
         let mut ig = Dop853::new(2, fixed(0.1));
-        ig.set_dense_output(dense);
         let (mut t, mut x) = (0.0, [1.0, 0.0]);
-        ig.integrate_to(&mut Oscillator, &mut t, &mut x, 1.0)
-            .unwrap();
+        for _ in 0..10 {
+            ig.step(&mut Oscillator, &mut t, &mut x, 1.0).unwrap();
+            if dense {
+                ig.prepare_dense(&mut Oscillator).unwrap();
+            }
+        }
         assert_eq!(ig.stats.accepted, 10);
         assert_eq!(ig.stats.evaluations, 1 + per_step * 10, "{:?}", ig.stats);
+        // Not asked for: a step costs 12 whether the dense output is on or not.
+        let mut lazy = Dop853::new(2, fixed(0.1));
+        lazy.set_dense_output(dense);
+        let (mut t, mut x) = (0.0, [1.0, 0.0]);
+        lazy.integrate_to(&mut Oscillator, &mut t, &mut x, 1.0)
+            .unwrap();
+        assert_eq!(lazy.stats.evaluations, 1 + 12 * 10, "{:?}", lazy.stats);
     }
     // A far too large first step is cut down in a few rejections (0.9 err^(-1/8) at least
     // 0.1), then the steps settle: about 0.35 s for rtol 1e-8 on the oscillator.
@@ -411,7 +433,7 @@ fn evaluations_per_step() {
     );
     assert_eq!(
         ig.stats.evaluations,
-        1 + 16 * ig.stats.accepted + 11 * ig.stats.rejected
+        1 + 12 * ig.stats.accepted + 11 * ig.stats.rejected
     );
     assert!(
         ig.stats.accepted < 80 && ig.stats.accepted > 30,

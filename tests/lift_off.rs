@@ -50,6 +50,22 @@ fn first_negative(r: &master::Run, name: &str) -> (f64, f64) {
     (t[k - 1], t[k])
 }
 
+/// The two runs' poses and radii agree to `tol` at every output row.
+fn same_path(a: &master::Run, b: &master::Run, tol: f64) {
+    for name in ["x_G", "y_G", "Phi", "R_A", "R_B"] {
+        let (p, q) = (
+            a.trajectory.column(name).unwrap(),
+            b.trajectory.column(name).unwrap(),
+        );
+        let gap = p
+            .iter()
+            .zip(&q)
+            .map(|(u, v)| (u - v).abs())
+            .fold(0.0, f64::max);
+        assert!(gap < tol, "{name}: {gap}");
+    }
+}
+
 const WARN: f64 = 2.0;
 const STOP: f64 = 3.0;
 const IGNORE: f64 = 1.0;
@@ -143,18 +159,7 @@ fn lift_off_ignore_is_silent_and_follows_the_same_path() {
     let quiet = run(&fig11(Some(IGNORE)), Interface::ModelExchange);
     assert!(quiet.messages.is_empty(), "{:?}", quiet.messages);
     // The located events only restart the integrator: the same solution to its tolerance.
-    for name in ["x_G", "y_G", "Phi", "R_A", "R_B"] {
-        let (a, b) = (
-            warn.trajectory.column(name).unwrap(),
-            quiet.trajectory.column(name).unwrap(),
-        );
-        let gap = a
-            .iter()
-            .zip(&b)
-            .map(|(p, q)| (p - q).abs())
-            .fold(0.0, f64::max);
-        assert!(gap < 1e-5, "{name}: {gap}");
-    }
+    same_path(&warn, &quiet, 1e-5);
 }
 
 #[test]
@@ -183,4 +188,52 @@ fn the_event_indicators_are_the_normal_forces() {
         let mut short = [0.0; 1];
         assert!(i.get_event_indicators(&mut short).is_err());
     }
+}
+
+/// At rtol 1e-10 the master runs DOP853 and takes the states at the output points from its
+/// dense output (its steps never land on them); what a step finds beyond an output point
+/// waits until that point is reported. The warnings and the stop fall where the landing
+/// DOPRI5 run at the scenario's 1e-8 puts them, and the rows stay on the output grid.
+#[test]
+fn interpolated_outputs_keep_the_events_where_they_are_and_in_order() {
+    let tight = |lift_off: Option<f64>| {
+        let mut sc = fig11(lift_off);
+        sc.rtol = 1e-10;
+        sc.atol = 1e-12;
+        sc
+    };
+    let (coarse, fine) = (
+        run(&fig11(None), Interface::ModelExchange),
+        run(&tight(None), Interface::ModelExchange),
+    );
+    assert_eq!(fine.messages.len(), 2, "{:?}", fine.messages);
+    for (a, b) in coarse.messages.iter().zip(&fine.messages) {
+        let (ta, tb) = (time_in(&a.1), time_in(&b.1));
+        assert!((ta - tb).abs() < 1e-6, "DOPRI5 {ta} vs DOP853 {tb}");
+    }
+    let grid = |r: &master::Run| {
+        let t = r.trajectory.column("time").unwrap();
+        let dt = fig11(None).output_interval;
+        t.iter()
+            .enumerate()
+            .all(|(k, &tk)| (tk - k as f64 * dt).abs() < 1e-9 * (1.0 + tk))
+    };
+    assert!(grid(&fine), "every row on the output grid");
+    assert_eq!(coarse.trajectory.rows.len(), fine.trajectory.rows.len());
+    same_path(&coarse, &fine, 1e-5);
+    // The stop: the rows before it on the grid, the last one at the crossing.
+    let (coarse, fine) = (
+        run(&fig11(Some(STOP)), Interface::ModelExchange),
+        run(&tight(Some(STOP)), Interface::ModelExchange),
+    );
+    let (ta, tb) = (coarse.stopped.unwrap().0, fine.stopped.clone().unwrap().0);
+    assert!((ta - tb).abs() < 1e-6, "DOPRI5 {ta} vs DOP853 {tb}");
+    let t = fine.trajectory.column("time").unwrap();
+    assert_eq!(*t.last().unwrap(), tb);
+    let before = &t[..t.len() - 1];
+    let dt = fig11(None).output_interval;
+    assert_eq!(before.len(), (tb / dt).floor() as usize + 1, "{before:?}");
+    assert!(before.windows(2).all(|w| w[0] < w[1]) && before[before.len() - 1] < tb);
+    let n_a = *fine.trajectory.column("N_A").unwrap().last().unwrap();
+    assert!(n_a.abs() < 1e-6, "N_A = {n_a} at the stop");
 }

@@ -288,18 +288,27 @@ impl<M: FmuModel> Instance<M> {
                         break;
                     }
                     if watch.is_active() {
-                        let solver = &self.cs.solver;
-                        let dense = |t: f64, x: &mut [f64]| solver.dense(t, x);
-                        crossing = watch
-                            .step(
-                                model,
-                                &inputs,
-                                solver.dense_interval(),
-                                &self.cs.x_int,
-                                &dense,
-                                &self.warned,
-                            )
-                            .map_err(Problem::from)?;
+                        let solver = &mut self.cs.solver;
+                        let interval = solver.dense_interval();
+                        // Full order only where a crossing is located (3 more evaluations).
+                        let mut dense = |t: f64, x: &mut [f64]| {
+                            solver.prepare_dense(&mut rhs).map_err(|e| {
+                                Problem::discard(format!(
+                                    "locating an event: {}",
+                                    crate::integrate::eval_message(e)
+                                ))
+                            })?;
+                            solver.dense(t, x);
+                            Ok(())
+                        };
+                        crossing = watch.step(
+                            model,
+                            &inputs,
+                            interval,
+                            &self.cs.x_int,
+                            &mut dense,
+                            &self.warned,
+                        )?;
                     }
                 }
                 if failure.is_some() || stop.is_some() {
@@ -308,6 +317,16 @@ impl<M: FmuModel> Instance<M> {
                 if self.cs.t_int <= target || self.cs.solver.same_instant(target, self.cs.t_int) {
                     self.x.copy_from_slice(&self.cs.x_int);
                 } else {
+                    if let Err(e) = self.cs.solver.prepare_dense(&mut rhs) {
+                        failure = Some(Failure::Fatal {
+                            t: target,
+                            message: format!(
+                                "the solution at the communication point: {}",
+                                crate::integrate::eval_message(e)
+                            ),
+                        });
+                        break;
+                    }
                     self.cs.solver.dense(target, &mut self.x);
                 }
             }

@@ -161,10 +161,11 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
-        let mut params = self.params;
         // Check everything first, so that a refused call changes nothing.
+        let mut only_inputs = true;
         for (&vr, &value) in vrs.iter().zip(values.iter()) {
             let v = lookup::<M>(vr)?;
+            only_inputs &= matches!(v.access, Access::Input(_));
             let allowed = match v.access {
                 Access::Input(_) => ALLOWED_SET_INPUTS,
                 Access::State(_) | Access::Param { .. } => ALLOWED_SET_PARAMETERS,
@@ -209,6 +210,10 @@ impl<M: FmuModel> Instance<M> {
                 )));
             }
         }
+        if only_inputs {
+            return self.set_inputs(vrs, values);
+        }
+        let mut params = self.params;
         self.x_new.copy_from_slice(&self.x);
         self.u_new.copy_from_slice(&self.u);
         for (&vr, &value) in vrs.iter().zip(values.iter()) {
@@ -236,6 +241,30 @@ impl<M: FmuModel> Instance<M> {
         if params_changed || x_changed || u_changed {
             self.invalidate();
         }
+        OK
+    }
+
+    /// The hot path of a master's every evaluation: checked inputs only (no parameter or
+    /// state among them); the cache stays when the values are the same bits.
+    fn set_inputs(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
+        let input = |vr: u32| match M::info().variables[vr as usize].access {
+            Access::Input(i) => i,
+            _ => unreachable!("only inputs here"),
+        };
+        let same = vrs
+            .iter()
+            .zip(values)
+            .all(|(&vr, v)| self.u[input(vr)].to_bits() == v.to_bits());
+        if same {
+            return OK;
+        }
+        self.u_new.copy_from_slice(&self.u);
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.u_new[input(vr)] = value;
+        }
+        M::check_inputs(&self.u_new)?;
+        std::mem::swap(&mut self.u, &mut self.u_new);
+        self.invalidate();
         OK
     }
 

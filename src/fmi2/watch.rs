@@ -6,6 +6,11 @@
 use crate::fmu::{At, FmuModel, Reaction};
 use crate::model::ModelError;
 
+use super::instance::Problem;
+
+/// The solver's dense output at a time, prepared on its first use.
+pub type Dense<'a> = dyn FnMut(f64, &mut [f64]) -> Result<(), Problem> + 'a;
+
 /// Relative width of the bracket at which a crossing counts as located.
 const LOCATE_RTOL: f64 = 1e-13;
 
@@ -93,13 +98,12 @@ impl Watch {
         &mut self,
         model: &M,
         inputs: &Inputs,
-        dense: &dyn Fn(f64, &mut [f64]),
+        dense: &mut Dense<'_>,
         t: f64,
         i: usize,
-    ) -> Result<f64, ModelError> {
+    ) -> Result<f64, Problem> {
         let mut x = std::mem::take(&mut self.x);
-        dense(t, &mut x);
-        let r = self.eval(model, inputs, t, &x);
+        let r = dense(t, &mut x).and_then(|_| Ok(self.eval(model, inputs, t, &x)?));
         self.x = x;
         r.map(|_| self.z[i])
     }
@@ -132,15 +136,15 @@ impl Watch {
         inputs: &Inputs,
         interval: (f64, f64),
         x1: &[f64],
-        dense: &dyn Fn(f64, &mut [f64]),
+        dense: &mut Dense<'_>,
         warned: &[bool],
-    ) -> Result<Option<Crossing>, ModelError> {
+    ) -> Result<Option<Crossing>, Problem> {
         let (t0, t1) = interval;
         if warned.iter().all(|w| *w) {
             // Every indicator is retired (see `Instance::event_indicators`).
             return Ok(None);
         }
-        self.eval(model, inputs, t1, x1)?;
+        self.eval(model, inputs, t1, x1).map_err(Problem::from)?;
         let mut found: Option<Crossing> = None;
         for i in 0..self.z.len() {
             let (before, after) = (self.z_prev[i], self.z[i]);
@@ -172,7 +176,7 @@ impl Watch {
         }
         // The located points overwrote `z`: the indicators at t1 again, as the new memory.
         if found.is_some() {
-            self.eval(model, inputs, t1, x1)?;
+            self.eval(model, inputs, t1, x1).map_err(Problem::from)?;
         }
         std::mem::swap(&mut self.z, &mut self.z_prev);
         Ok(found)

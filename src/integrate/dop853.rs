@@ -8,11 +8,16 @@
 //!
 //! Stage 12 of the step is evaluated at t + h but not at the new point, so after the error
 //! test f is evaluated at the new point: it is the first stage of the next step (13
-//! evaluations of which 12 are new per step). The 7th-order dense output needs 3 more stages
-//! inside the step; after them the system is evaluated at the new point once more, so that
-//! after every accepted step the system was last evaluated exactly at the accepted state
-//! (an FMU's CompletedIntegratorStep and GetReal see that state): 16 new evaluations per
-//! step with dense output, 12 without ([`Dop853::set_dense_output`]).
+//! evaluations of which 12 are new per step). After every accepted step the system was last
+//! evaluated exactly at the accepted state (an FMU's CompletedIntegratorStep and GetReal see
+//! that state).
+//!
+//! The 7th-order dense output needs 3 more stages inside the step. They are evaluated only
+//! when the step's interior is asked for ([`Dop853::prepare_dense`], before
+//! [`Dop853::dense`]): a master that lands on its output points, or that looks inside a
+//! step only where an event indicator changed sign, pays 12 evaluations per step, not 15.
+//! Until then (and with [`Dop853::set_dense_output`] off) `dense` is the cubic Hermite
+//! interpolant of the step's ends.
 //!
 //! A system may refuse a point (`EvalError::Discard`) at any of these evaluations: nothing
 //! is committed before all of them succeeded, and the step is retried 4 times shorter.
@@ -53,8 +58,12 @@ pub struct Dop853 {
     x_new: Vec<f64>,
     /// `k[0]` holds f(t, x) at the current point.
     fsal: bool,
-    /// Compute the 3 extra stages of the 7th-order dense output after each step.
+    /// The 7th-order dense output is wanted ([`Dop853::prepare_dense`] computes it).
     dense_output: bool,
+    /// The last accepted step's 3 extra stages are still to be evaluated: `rcont` holds the
+    /// Hermite terms only, `k` the step's stages with f at the new point in `k[0]` and f at
+    /// its start in `k[NEW_POINT]`.
+    dense_pending: bool,
     /// Dense output of the last accepted step [t_old, t_old + h_old].
     rcont: [Vec<f64>; TERMS],
     t_old: f64,
@@ -73,16 +82,50 @@ impl Dop853 {
             x_new: vec![0.0; nx],
             fsal: false,
             dense_output: true,
+            dense_pending: false,
             rcont: std::array::from_fn(|_| vec![0.0; nx]),
             t_old: 0.0,
             h_old: 0.0,
         }
     }
 
-    /// Whether each step prepares the 7th-order dense output (4 more evaluations). Without
-    /// it, [`Dop853::dense`] is the cubic Hermite interpolant of the step's ends (3rd order).
+    /// Whether [`Dop853::prepare_dense`] computes the 7th-order dense output (3 more
+    /// evaluations per step it is called for). Without it, [`Dop853::dense`] is the cubic
+    /// Hermite interpolant of the step's ends (3rd order).
     pub fn set_dense_output(&mut self, on: bool) {
         self.dense_output = on;
+        if !on {
+            self.dense_pending = false;
+        }
+    }
+
+    /// Make [`Dop853::dense`] 7th order inside the last accepted step: its 3 extra stages,
+    /// evaluated once (nothing to do when they were, or when the dense output is off).
+    /// Afterwards the system was last evaluated inside the step, not at the accepted point.
+    /// An evaluation the system refuses leaves the cubic Hermite interpolant.
+    pub fn prepare_dense<S: System>(&mut self, sys: &mut S) -> Result<(), EvalError> {
+        if !self.dense_pending {
+            return Ok(());
+        }
+        self.dense_pending = false;
+        let (t, h) = (self.t_old, self.h_old);
+        // The stages as the step had them (f at its start in k[0], at the new point in
+        // k[NEW_POINT]), the start state from the Hermite terms.
+        self.k.swap(0, NEW_POINT);
+        let x = std::mem::take(&mut self.rcont[0]);
+        let mut r = Ok(());
+        for s in NEW_POINT + 1..ALL {
+            r = self.eval_stage(sys, t, &x, h, s);
+            if r.is_err() {
+                break;
+            }
+        }
+        self.rcont[0] = x;
+        if r.is_ok() {
+            self.high_order_terms(h);
+        }
+        self.k.swap(0, NEW_POINT);
+        r
     }
 
     pub fn dense_output(&self) -> bool {
@@ -144,6 +187,8 @@ impl Dop853 {
         let o = self.options;
         let mut last_discard = None;
         let mut just_rejected = false;
+        // The stages are overwritten from here: the last step's dense output stays cubic.
+        self.dense_pending = false;
         if !self.fsal {
             self.eval(sys, *t, x, 0)
                 .map_err(|e| super::dopri5::fatal_or_discard_at_start(*t, e))?;
@@ -218,8 +263,8 @@ impl Dop853 {
         }
     }
 
-    /// After a trial step passed the error test: f at the new point, and the dense output
-    /// (with its 3 extra stages and the evaluation at the new point again when enabled).
+    /// After a trial step passed the error test: f at the new point, and the Hermite terms
+    /// of the dense output (its 7th-order terms wait for [`Dop853::prepare_dense`]).
     fn complete<S: System>(
         &mut self,
         sys: &mut S,
@@ -229,16 +274,8 @@ impl Dop853 {
         t_new: f64,
     ) -> Result<(), EvalError> {
         self.eval_new_point(sys, t_new)?;
-        if self.dense_output {
-            for s in NEW_POINT + 1..ALL {
-                self.eval_stage(sys, t, x, h, s)?;
-            }
-        }
         self.dense_coefficients(t, x, h);
-        if self.dense_output {
-            // The extra stages were the last evaluations: back to the new point.
-            self.eval_new_point(sys, t_new)?;
-        }
+        self.dense_pending = self.dense_output;
         Ok(())
     }
 
@@ -259,12 +296,17 @@ impl Dop853 {
         h: f64,
         s: usize,
     ) -> Result<(), EvalError> {
-        for i in 0..x.len() {
-            let mut acc = 0.0;
-            for (j, a) in A[s][..s].iter().enumerate() {
-                acc += a * self.k[j][i];
+        // sum_j a_sj k_j stage by stage (vectorised over the states, zero weights skipped).
+        self.stage.fill(0.0);
+        for (a, k) in A[s][..s].iter().zip(&self.k) {
+            if *a != 0.0 {
+                for (st, kj) in self.stage.iter_mut().zip(k) {
+                    *st += a * kj;
+                }
             }
-            self.stage[i] = x[i] + h * acc;
+        }
+        for (st, xi) in self.stage.iter_mut().zip(x) {
+            *st = xi + h * *st;
         }
         let stage = std::mem::take(&mut self.stage);
         let r = self.eval(sys, t + C[s] * h, &stage, s);
@@ -273,8 +315,9 @@ impl Dop853 {
     }
 
     /// The continuous extension of the step just accepted from (t, x) with length h, while
-    /// `k` holds the stages and `x_new` the new point (§II.6: Hermite terms exact at both
-    /// ends plus, with the dense output, the 4 terms of the 7th-order extension).
+    /// `k` holds the stages and `x_new` the new point (§II.6): the Hermite terms, exact at
+    /// both ends; the 4 terms of the 7th-order extension are zero until
+    /// [`Dop853::prepare_dense`].
     #[allow(clippy::needless_range_loop)]
     fn dense_coefficients(&mut self, t: f64, x: &[f64], h: f64) {
         for i in 0..x.len() {
@@ -284,20 +327,29 @@ impl Dop853 {
             self.rcont[1][i] = dy;
             self.rcont[2][i] = bspl;
             self.rcont[3][i] = dy - h * self.k[NEW_POINT][i] - bspl;
-            for (m, d) in D.iter().enumerate() {
-                self.rcont[4 + m][i] = if self.dense_output {
-                    let mut acc = 0.0;
-                    for (j, dj) in d.iter().enumerate() {
-                        acc += dj * self.k[j][i];
-                    }
-                    h * acc
-                } else {
-                    0.0
-                };
-            }
+        }
+        for r in &mut self.rcont[4..] {
+            r.fill(0.0);
         }
         self.t_old = t;
         self.h_old = h;
+    }
+
+    /// The 4 terms of the 7th-order extension from all 16 stages (in the step's order).
+    #[allow(clippy::needless_range_loop)]
+    fn high_order_terms(&mut self, h: f64) {
+        for (m, d) in D.iter().enumerate() {
+            let r = &mut self.rcont[4 + m];
+            r.fill(0.0);
+            for (j, dj) in d.iter().enumerate() {
+                for (ri, kj) in r.iter_mut().zip(&self.k[j]) {
+                    *ri += dj * kj;
+                }
+            }
+            for ri in r.iter_mut() {
+                *ri *= h;
+            }
+        }
     }
 
     /// A "step" of length `gap` that only moves along the derivative (merged instants).
@@ -349,6 +401,10 @@ impl Dop853 {
     /// Restore a [`Dop853::snapshot`] (of an integrator of the same size and method).
     pub fn restore(&mut self, s: &Snapshot) {
         assert_eq!(s.method, Method::Dop853, "a snapshot of another method");
+        // A snapshot taken before `prepare_dense` holds the cubic Hermite terms: the stages
+        // that would make them 7th order are not saved (no caller asks for the interior of
+        // a step that ended where the snapshot was taken).
+        self.dense_pending = false;
         self.set_next_step(s.h);
         self.t_old = s.t_old;
         self.h_old = s.h_old;
@@ -397,13 +453,27 @@ impl Dop853 {
             self.eval_stage(sys, t, x, h, s)?;
         }
         let o = &self.options;
+        // The weighted sums stage by stage (vectorised over the states; each sum in stage
+        // order, zero weights skipped): the slope in `x_new`, err5 in `stage`.
+        self.x_new.fill(0.0);
+        self.stage.fill(0.0);
+        for j in 0..STAGES {
+            let (b, e) = (B[j], E5[j]);
+            let k = &self.k[j];
+            if b != 0.0 {
+                for (s, kj) in self.x_new.iter_mut().zip(k) {
+                    *s += b * kj;
+                }
+            }
+            if e != 0.0 {
+                for (s, kj) in self.stage.iter_mut().zip(k) {
+                    *s += e * kj;
+                }
+            }
+        }
         let (mut sum5, mut sum3) = (0.0, 0.0);
         for i in 0..x.len() {
-            let (mut slope, mut e5) = (0.0, 0.0);
-            for j in 0..STAGES {
-                slope += B[j] * self.k[j][i];
-                e5 += E5[j] * self.k[j][i];
-            }
+            let (slope, e5) = (self.x_new[i], self.stage[i]);
             let mut e3 = slope;
             for &(j, b) in &BHH {
                 e3 -= b * self.k[j][i];

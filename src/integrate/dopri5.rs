@@ -455,7 +455,8 @@ impl Dopri5 {
     }
 }
 
-pub(super) fn eval_message(e: EvalError) -> String {
+/// The message of a refused evaluation, whichever kind.
+pub fn eval_message(e: EvalError) -> String {
     match e {
         EvalError::Discard(m) | EvalError::Fatal(m) => m,
     }

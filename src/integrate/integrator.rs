@@ -1,7 +1,7 @@
 //! The error-controlled integrator the masters and the Co-Simulation FMU use: Dormand–Prince
 //! 5(4) or 8(5,3), chosen by the relative tolerance.
 use super::dop853::Dop853;
-use super::dopri5::{Dopri5, Failure, Options, Stats, System};
+use super::dopri5::{Dopri5, EvalError, Failure, Options, Stats, System};
 use super::snapshot::{Method, Snapshot};
 
 /// From this relative tolerance down the 8th-order pair is used. On the robot (Fig. 25,
@@ -72,15 +72,22 @@ impl Integrator {
         }
     }
 
-    /// For callers that never call [`Integrator::dense`]: DOP853 then skips the 4
-    /// evaluations of its dense output per step (Dopri5's costs nothing). Kept when the
-    /// method changes.
+    /// For callers that never look inside a step: [`Integrator::prepare_dense`] then does
+    /// nothing and [`Integrator::dense`] is cubic for DOP853 (Dopri5's costs nothing). Kept
+    /// when the method changes.
     pub fn without_dense_output(mut self) -> Integrator {
         self.dense_output = false;
         if let Pair::Dop853(ig) = &mut self.pair {
             ig.set_dense_output(false);
         }
         self
+    }
+
+    /// Whether [`Integrator::dense`] (after [`Integrator::prepare_dense`]) is of the
+    /// method's full order where that is above the interpolant every pair has: DOP853 with
+    /// its 7th-order extension.
+    pub fn full_order_dense_output(&self) -> bool {
+        self.dense_output && self.method() == Method::Dop853
     }
 
     pub fn method(&self) -> Method {
@@ -175,6 +182,18 @@ impl Integrator {
         each!(&mut self.pair, ig => ig.step(sys, t, x, t_limit))
     }
 
+    /// Make [`Integrator::dense`] full order inside the last accepted step (DOP853 evaluates
+    /// its 3 extra stages once; nothing to do for Dopri5). The system is then no longer at
+    /// the accepted point.
+    pub fn prepare_dense<S: System>(&mut self, sys: &mut S) -> Result<(), EvalError> {
+        match &mut self.pair {
+            Pair::Dopri5(_) => Ok(()),
+            Pair::Dop853(ig) => ig.prepare_dense(sys),
+        }
+    }
+
+    /// The solution at `t` inside the last accepted step; full order after
+    /// [`Integrator::prepare_dense`].
     pub fn dense(&self, t: f64, out: &mut [f64]) {
         each!(&self.pair, ig => ig.dense(t, out))
     }

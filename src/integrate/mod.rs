@@ -7,7 +7,7 @@ mod simple;
 mod snapshot;
 
 pub use self::dop853::Dop853;
-pub use self::dopri5::{Dopri5, EvalError, Failure, Options, Stats, System};
+pub use self::dopri5::{eval_message, Dopri5, EvalError, Failure, Options, Stats, System};
 pub use self::integrator::{method_for, Integrator, DOP853_FROM_RTOL};
 pub use self::simple::{dopri5, rk4_step, IntegrationError, Tolerances};
 pub use self::snapshot::{Method, Snapshot};

@@ -410,19 +410,27 @@ impl<'a> Instance<'a> {
     /// Read a Real, Integer, Enumeration or Boolean variable by name as a number.
     pub fn get_number(&self, name: &str) -> Result<f64, String> {
         let v = self.md.variable(name)?;
+        if v.var_type == VarType::String {
+            return Err(format!("{name} is a String"));
+        }
+        self.get_number_of(v.vr, v.var_type)
+            .map_err(|e| e.to_string())
+    }
+
+    /// Read variable `vr` of type `ty` as a number (callers refuse String variables).
+    pub fn get_number_of(&self, vr: u32, ty: VarType) -> Result<f64, CallError> {
         let mut i = [0];
-        let r = match v.var_type {
+        match ty {
             VarType::Real => {
                 let mut x = [0.0];
-                self.get_real(&[v.vr], &mut x).map(|_| x[0])
+                self.get_real(&[vr], &mut x).map(|_| x[0])
             }
             VarType::Integer | VarType::Enumeration => {
-                self.get_integer(&[v.vr], &mut i).map(|_| i[0] as f64)
+                self.get_integer(&[vr], &mut i).map(|_| i[0] as f64)
             }
-            VarType::Boolean => self.get_boolean(&[v.vr], &mut i).map(|_| i[0] as f64),
-            VarType::String => return Err(format!("{name} is a String")),
-        };
-        r.map_err(|e| e.to_string())
+            VarType::Boolean => self.get_boolean(&[vr], &mut i).map(|_| i[0] as f64),
+            VarType::String => unreachable!("String variables are refused before"),
+        }
     }
 
     pub fn set_time(&self, t: f64) -> Result<(), CallError> {

@@ -15,6 +15,20 @@ use super::system::{Failure, System};
 use crate::integrate::{self, EvalError, Integrator, Options};
 
 impl Spectrum {
+    /// The Kaplan–Yorke (Lyapunov) dimension: j + (λ1 + … + λj) / |λ(j+1)| with j the
+    /// largest count whose partial sum is not negative (0 when λ1 < 0; the number of
+    /// exponents when every partial sum is non-negative).
+    pub fn kaplan_yorke(&self) -> f64 {
+        let mut sum = 0.0;
+        for (j, &l) in self.exponents.iter().enumerate() {
+            if sum + l < 0.0 {
+                return j as f64 + sum / l.abs();
+            }
+            sum += l;
+        }
+        self.exponents.len() as f64
+    }
+
     /// The exponents (largest first) and the mean trace from the growth between the
     /// re-orthonormalisations nearest t1 and t2: leaving out the first part of the window
     /// removes the finite-time offset of the tangent vectors' alignment.
@@ -215,4 +229,34 @@ pub fn spectrum(fmu: &Fmu, sc: &Scenario, dynamic: &[&str]) -> Result<Spectrum, 
         history,
         steps: ig.stats().accepted,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Spectrum;
+
+    fn of(exponents: &[f64]) -> f64 {
+        Spectrum {
+            exponents: exponents.to_vec(),
+            trace_mean: exponents.iter().sum(),
+            time: 1.0,
+            history: Vec::new(),
+            steps: 0,
+        }
+        .kaplan_yorke()
+    }
+
+    #[test]
+    fn the_kaplan_yorke_dimension() {
+        // The hyperchaotic calibration setting (docs/REPRODUCTION.md): 37.0 + 16.3 - 1.5 -
+        // 19.8 - 27.4 = 4.6 >= 0, then -48.8: 5 + 4.6 / 48.8.
+        let d = of(&[37.0, 16.3, -1.5, -19.8, -27.4, -48.8]);
+        assert!((d - (5.0 + 4.6 / 48.8)).abs() < 1e-12, "{d}");
+        // A stable point: 0; a limit cycle (0, negatives): 1; Lorenz-like: 2 + l1 / |l3|.
+        assert_eq!(of(&[-0.9, -20.0]), 0.0);
+        assert_eq!(of(&[0.0, -1.0, -2.0]), 1.0);
+        assert!((of(&[0.9, 0.0, -14.5]) - (2.0 + 0.9 / 14.5)).abs() < 1e-12);
+        // Every partial sum non-negative: the whole space.
+        assert_eq!(of(&[1.0, 0.5]), 2.0);
+    }
 }

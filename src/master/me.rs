@@ -9,6 +9,13 @@
 //! fmi2NewDiscreteStates until settled, fmi2EnterContinuousTimeMode) and restarts.
 //! Instants a few ulps apart are the same instant (no sliver steps).
 //!
+//! Output points: with DOPRI5 the steps land on every output point (as the scenarios'
+//! recorded results always had it); with DOP853 (tight tolerances) the steps are sized by
+//! the error control alone and the state at an output point comes from the 7th-order dense
+//! output, whose 3 extra stages are evaluated only for the steps that hold an output point
+//! or a crossing. Whatever a step finds at its end (an event, a termination) or inside it
+//! (a crossing) is handled when the run gets there, after the output points before it.
+//!
 //! State events: after every accepted step the event indicators of every FMU are read
 //! before fmi2CompletedIntegratorStep; where one changed sign, the first crossing is
 //! located by bisection on the integrator's dense output, the system is set there and the
@@ -104,6 +111,18 @@ pub(super) fn evaluate(
     Ok(())
 }
 
+/// The system as a plain right-hand side (no step hooks): for the dense output's stages.
+struct Rhs<'x, 'a> {
+    sys: &'x mut System<'a>,
+    slices: &'x Slices,
+}
+
+impl integrate::System for Rhs<'_, '_> {
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), EvalError> {
+        evaluate(self.sys, self.slices, t, x, dx).map_err(eval_error)
+    }
+}
+
 impl integrate::System for Eval<'_, '_> {
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), EvalError> {
         evaluate(self.sys, self.slices, t, x, dx).map_err(eval_error)
@@ -166,12 +185,31 @@ pub fn initialize(
     sys.propagate(t0).map_err(|e| e.to_string())
 }
 
+/// Something the last step found at its end (or inside it) that is handled when the run
+/// gets there: at once, unless an output point before it is to be reported first.
+#[derive(Debug, Clone, PartialEq)]
+enum Deferred {
+    /// An event indicator's crossing, located at this time inside the last step.
+    Crossing(f64),
+    /// A time event or an FMU's step event at the end of the last step.
+    Event,
+    /// An FMU asked to terminate at the end of the last step.
+    Terminate(String),
+}
+
 pub struct MeSim<'a> {
     pub sys: System<'a>,
     slices: Slices,
     pub ig: Integrator,
+    /// The point the FMUs were last evaluated at by [`MeSim::advance_to`] (an output point).
     pub t: f64,
     pub x: Vec<f64>,
+    /// The integrator's point: at `t`, or one step ahead of it when the output at `t` came
+    /// from the dense output.
+    t_int: f64,
+    x_int: Vec<f64>,
+    deferred: Option<Deferred>,
+    stop: f64,
     dx: Vec<f64>,
     breakpoints: Vec<f64>,
     next_breakpoint: usize,
@@ -211,14 +249,15 @@ impl<'a> MeSim<'a> {
         let mut sim = MeSim {
             sys,
             slices,
-            ig: if nz > 0 {
-                // State events are located on the dense output.
-                Integrator::for_tolerance(n, options)
-            } else {
-                Integrator::for_tolerance(n, options).without_dense_output()
-            },
+            // State events are located on the dense output (prepared only for the steps
+            // where an indicator changed sign).
+            ig: Integrator::for_tolerance(n, options),
             t: t0,
             x: vec![0.0; n],
+            t_int: t0,
+            x_int: vec![0.0; n],
+            deferred: None,
+            stop,
             dx: vec![0.0; n],
             breakpoints,
             next_breakpoint: 0,
@@ -243,6 +282,7 @@ impl<'a> MeSim<'a> {
         Ok(sim)
     }
 
+    /// The FMUs' states at the current point; the integrator continues from there.
     fn read_states(&mut self) -> Result<(), String> {
         for (node, r) in &self.slices {
             if let Some(i) = self.sys.fmu(*node) {
@@ -250,7 +290,28 @@ impl<'a> MeSim<'a> {
                     .map_err(|e| e.to_string())?;
             }
         }
+        self.x_int.copy_from_slice(&self.x);
         Ok(())
+    }
+
+    /// The current point becomes the integrator's (after an event or a jump).
+    fn sync(&mut self) {
+        self.t_int = self.t;
+        self.x_int.copy_from_slice(&self.x);
+    }
+
+    /// The current point is the integrator's.
+    fn catch_up(&mut self) {
+        self.t = self.t_int;
+        self.x.copy_from_slice(&self.x_int);
+    }
+
+    /// Whether outputs come from the dense output instead of steps that land on them: when
+    /// it is as accurate as the steps (DOP853's 7th-order extension, at tight tolerances).
+    /// With DOPRI5 the steps land on every output point, as the recorded results of the
+    /// scenarios always had it.
+    fn interpolates(&self) -> bool {
+        self.ig.full_order_dense_output()
     }
 
     /// The event iteration on every FMU; from continuous-time mode when `enter`.
@@ -280,13 +341,20 @@ impl<'a> MeSim<'a> {
         Ok(())
     }
 
-    /// A sign change of an event indicator within the last step: the first crossing located
-    /// by bisection on the dense output (to the resolution of time), the system set just
-    /// past it (where the indicator has its new sign) and the event handled there.
-    fn state_event(&mut self) -> Result<(), String> {
+    /// A sign change of an event indicator within the last step: the first crossing, located
+    /// by bisection on the dense output (to the resolution of time); returns the time just
+    /// past it (where the indicator has its new sign).
+    fn locate_crossing(&mut self) -> Result<f64, String> {
         let (mut lo, mut hi) = self.ig.dense_interval();
-        let mut x = self.x.clone();
+        let mut x = self.x_int.clone();
         let at = |t: f64| format!("locating a state event at t = {t}");
+        let mut rhs = Rhs {
+            sys: &mut self.sys,
+            slices: &self.slices,
+        };
+        self.ig
+            .prepare_dense(&mut rhs)
+            .map_err(|e| format!("{}: {}", at(hi), integrate::eval_message(e)))?;
         while hi - lo > 1e-13 * hi.abs().max(1.0) {
             let mid = 0.5 * (lo + hi);
             if mid <= lo || mid >= hi {
@@ -302,23 +370,45 @@ impl<'a> MeSim<'a> {
                 lo = mid;
             }
         }
-        if hi < self.t {
-            self.ig.dense(hi, &mut self.x);
-            self.t = hi;
+        Ok(hi)
+    }
+
+    /// Handle what the last step found, where it belongs (the integrator continues there).
+    fn handle(&mut self, d: Deferred) -> Result<(), String> {
+        match d {
+            Deferred::Crossing(hi) => {
+                if hi < self.t_int {
+                    self.ig.dense(hi, &mut self.x_int);
+                    self.t_int = hi;
+                }
+                self.catch_up();
+                let at = |t: f64| format!("at the state event at t = {t}");
+                self.refresh().map_err(|e| format!("{}: {e}", at(hi)))?;
+                self.state_events += 1;
+                self.events += 1;
+                self.settle_events(true)?;
+                if self.stopped.is_some() {
+                    return Ok(());
+                }
+                self.refresh()
+                    .map_err(|e| format!("at t = {}: {e}", self.t))?;
+                self.watch
+                    .read(&self.sys)
+                    .map_err(|e| format!("at t = {}: {e}", self.t))?;
+                self.watch.accept();
+            }
+            Deferred::Event => {
+                self.catch_up();
+                self.refresh()
+                    .map_err(|e| format!("at t = {}: {e}", self.t))?;
+                self.settle_events(true)?;
+                self.events += 1;
+            }
+            Deferred::Terminate(m) => {
+                self.catch_up();
+                self.stopped = Some((self.t, m));
+            }
         }
-        self.refresh().map_err(|e| format!("{}: {e}", at(hi)))?;
-        self.state_events += 1;
-        self.events += 1;
-        self.settle_events(true)?;
-        if self.stopped.is_some() {
-            return Ok(());
-        }
-        self.refresh()
-            .map_err(|e| format!("at t = {}: {e}", self.t))?;
-        self.watch
-            .read(&self.sys)
-            .map_err(|e| format!("at t = {}: {e}", self.t))?;
-        self.watch.accept();
         Ok(())
     }
 
@@ -332,9 +422,12 @@ impl<'a> MeSim<'a> {
         &self.dx
     }
 
-    /// Replace the continuous states (e.g. the renormalised twin of a Lyapunov estimate).
+    /// Replace the continuous states at the current time (e.g. the renormalised twin of a
+    /// Lyapunov estimate): the integrator starts again from there.
     pub fn set_states(&mut self, x: &[f64]) {
         self.x.copy_from_slice(x);
+        self.sync();
+        self.deferred = None;
         self.ig.restart();
     }
 
@@ -348,24 +441,49 @@ impl<'a> MeSim<'a> {
     }
 
     /// Integrate to `t_end`, stopping at breakpoints and events on the way; afterwards the
-    /// FMUs are evaluated at the final point.
+    /// FMUs are evaluated at `t_end` (from the dense output when the integrator is ahead,
+    /// see [`MeSim::interpolates`]).
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), String> {
-        while self.t < t_end && self.stopped.is_none() {
+        let interpolates = self.interpolates();
+        loop {
+            if let Some(d) = &self.deferred {
+                let at = match d {
+                    Deferred::Crossing(hi) => *hi,
+                    Deferred::Event | Deferred::Terminate(_) => self.t_int,
+                };
+                if at > t_end && !self.ig.same_instant(t_end, at) {
+                    break;
+                }
+                let d = self.deferred.take().expect("checked above");
+                self.handle(d)?;
+                continue;
+            }
+            if self.stopped.is_some() {
+                // The FMU that asked to terminate stays where it asked (in Event Mode).
+                return Ok(());
+            }
+            if self.t_int >= t_end {
+                break;
+            }
             while self
                 .breakpoints
                 .get(self.next_breakpoint)
-                .is_some_and(|&b| b <= self.t)
+                .is_some_and(|&b| b <= self.t_int)
             {
                 self.next_breakpoint += 1;
             }
             let bp = self.breakpoints.get(self.next_breakpoint).copied();
             let te = self.time_event;
-            let mut target = t_end;
+            let mut target = if interpolates {
+                self.stop.max(t_end)
+            } else {
+                t_end
+            };
             if let Some(b) = bp.filter(|&b| b < target) {
                 target = b;
             }
             if let Some(e) = te.filter(|&e| e < target) {
-                target = e.max(self.t);
+                target = e.max(self.t_int);
             }
             let mut step_event = false;
             let mut terminate = None;
@@ -377,30 +495,37 @@ impl<'a> MeSim<'a> {
                 watch: &mut self.watch,
             };
             self.ig
-                .step(&mut ev, &mut self.t, &mut self.x, target)
+                .step(&mut ev, &mut self.t_int, &mut self.x_int, target)
                 .map_err(|e| e.to_string())?;
-            if self.watch.crossed {
-                self.watch.crossed = false;
-                self.state_event()?;
-                continue;
-            }
-            if let Some(m) = terminate {
-                self.stopped = Some((self.t, m));
-                break;
-            }
             // At a signal's corner the step ends; the derivative kept for the next step was
             // evaluated there with the signal's value from the corner on, so no restart.
-            let timed = self.t >= target && te.is_some_and(|e| e <= target);
-            if timed || step_event {
-                self.refresh()
-                    .map_err(|e| format!("at t = {}: {e}", self.t))?;
-                self.settle_events(true)?;
-                self.events += 1;
-            }
+            let timed = self.t_int >= target && te.is_some_and(|e| e <= target);
+            self.deferred = if self.watch.crossed {
+                self.watch.crossed = false;
+                Some(Deferred::Crossing(self.locate_crossing()?))
+            } else if let Some(m) = terminate {
+                Some(Deferred::Terminate(m))
+            } else if timed || step_event {
+                Some(Deferred::Event)
+            } else {
+                None
+            };
         }
-        if self.stopped.is_some() {
-            // The FMU that asked to terminate stays where it asked (in Event Mode).
-            return Ok(());
+        if interpolates && self.t_int > t_end && !self.ig.same_instant(t_end, self.t_int) {
+            let mut rhs = Rhs {
+                sys: &mut self.sys,
+                slices: &self.slices,
+            };
+            self.ig.prepare_dense(&mut rhs).map_err(|e| {
+                format!(
+                    "the solution at t = {t_end}: {}",
+                    integrate::eval_message(e)
+                )
+            })?;
+            self.ig.dense(t_end, &mut self.x);
+            self.t = t_end;
+        } else {
+            self.catch_up();
         }
         self.refresh()
             .map_err(|e| format!("at t = {}: {e}", self.t))

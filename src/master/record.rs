@@ -2,7 +2,7 @@
 use std::fmt::Write as _;
 
 use super::description::VarType;
-use super::system::System;
+use super::system::{Probe, System};
 
 /// Rows of (time, values...) with column names.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -46,6 +46,8 @@ impl Trajectory {
 /// What to record from a system: (column name, component.variable).
 pub struct Recorder {
     columns: Vec<(String, String)>,
+    /// The columns' variables, resolved at the first sample.
+    probes: Vec<Probe>,
     pub trajectory: Trajectory,
 }
 
@@ -86,6 +88,7 @@ impl Recorder {
             .collect();
         Recorder {
             columns,
+            probes: Vec::new(),
             trajectory: Trajectory {
                 names,
                 rows: Vec::new(),
@@ -95,10 +98,17 @@ impl Recorder {
 
     /// One row at time t (the system evaluated at t).
     pub fn sample(&mut self, sys: &mut System, t: f64) -> Result<(), String> {
+        if self.probes.len() != self.columns.len() {
+            self.probes = self
+                .columns
+                .iter()
+                .map(|(_, path)| sys.probe(path))
+                .collect::<Result<_, _>>()?;
+        }
         let mut row = Vec::with_capacity(self.columns.len() + 1);
         row.push(t);
-        for (_, path) in &self.columns {
-            row.push(sys.value(t, path)?);
+        for &p in &self.probes {
+            row.push(sys.read_probe(t, p)?);
         }
         self.trajectory.rows.push(row);
         Ok(())

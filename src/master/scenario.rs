@@ -16,7 +16,7 @@
 //! [forcing]                 # the paper's soil force delta1 sin(omega1 t + rho) + delta2 sin(omega2 t + rho) on F_A, F_B
 //! [terrain]                 # patches = [[x_min, x_max, y_min, y_max], ...] where the forcing acts
 //! [sweep]                   # key = "...", values = [...] or linspace = [first, last, count]
-//! [analysis]                # transient, window_end, section_period, lyapunov, asymmetry, lyapunov_d0
+//! [analysis]                # transient, window_end, section_period, lyapunov, spectrum, asymmetry, lyapunov_d0
 //! ```
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -100,6 +100,9 @@ struct AnalysisFile {
     section_period: Option<f64>,
     #[serde(default)]
     lyapunov: bool,
+    /// The runner also computes the full Lyapunov spectrum from the tangent dynamics.
+    #[serde(default)]
+    spectrum: bool,
     #[serde(default)]
     asymmetry: f64,
     #[serde(default)]
@@ -208,6 +211,8 @@ pub struct Scenario {
     pub window_end: f64,
     pub section_period: f64,
     pub lyapunov: bool,
+    /// The full spectrum of the dynamic states over the window ([`super::lyapunov::spectrum`]).
+    pub spectrum: bool,
     pub asymmetry: f64,
     pub lyapunov_d0: f64,
     /// Whether the run samples Poincaré sections (the file has an [analysis] section).
@@ -259,6 +264,7 @@ impl Scenario {
             window_end: None,
             section_period: None,
             lyapunov: false,
+            spectrum: false,
             asymmetry: 0.0,
             lyapunov_d0: None,
         });
@@ -313,6 +319,7 @@ impl Scenario {
             window_end: a.window_end.unwrap_or(f.stop_time),
             section_period: a.section_period.unwrap_or(SECTION_PERIOD),
             lyapunov: a.lyapunov,
+            spectrum: a.spectrum,
             asymmetry: a.asymmetry,
             lyapunov_d0: a.lyapunov_d0.unwrap_or(LYAPUNOV_D0),
             sections,

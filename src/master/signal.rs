@@ -78,11 +78,23 @@ impl Signal {
 
     /// The value at t.
     pub fn value(&self, t: f64) -> f64 {
+        self.value_with(t, |[_, w, phase], _| (w * t + phase).sin())
+    }
+
+    /// The value at t with its sinusoids taken from a [`SineBank`] it was registered in
+    /// (`index` from [`SineBank::register`]): the same number as [`Signal::value`].
+    pub fn value_from(&self, t: f64, sines: &[f64], index: &[usize]) -> f64 {
+        self.value_with(t, |_, k| sines[index[k]])
+    }
+
+    /// The value at t, `sin(k, sine)` giving sin(omega t + phase) of the k-th sinusoid.
+    #[inline]
+    fn value_with(&self, t: f64, sin: impl Fn(&Sine, usize) -> f64) -> f64 {
         match self {
             Signal::Analytic(a) => {
                 let mut v = a.offset;
-                for [amp, w, phase] in &a.sines {
-                    v += amp * (w * t + phase).sin();
+                for (k, sine) in a.sines.iter().enumerate() {
+                    v += sine[0] * sin(sine, k);
                 }
                 for [t0, t1, rise] in &a.ramps {
                     v += rise * ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
@@ -182,6 +194,52 @@ impl<'de> Deserialize<'de> for Signal {
     }
 }
 
+/// The distinct sinusoids (omega, phase) of several signals, each evaluated once per time:
+/// the paper's forcing drives both wheels at the same two frequencies, so four sines per
+/// evaluation become two.
+#[derive(Debug, Clone, Default)]
+pub struct SineBank {
+    /// (omega, phase) of each distinct sinusoid.
+    keys: Vec<(f64, f64)>,
+    values: Vec<f64>,
+    /// The time `values` belong to.
+    at: Option<f64>,
+}
+
+impl SineBank {
+    /// Add a signal's sinusoids (those not there yet); returns where each of them is.
+    pub fn register(&mut self, signal: &Signal) -> Vec<usize> {
+        let Signal::Analytic(a) = signal else {
+            return Vec::new();
+        };
+        self.at = None;
+        a.sines
+            .iter()
+            .map(|&[_, w, phase]| {
+                let same = |&(kw, kp): &(f64, f64)| {
+                    kw.to_bits() == w.to_bits() && kp.to_bits() == phase.to_bits()
+                };
+                self.keys.iter().position(same).unwrap_or_else(|| {
+                    self.keys.push((w, phase));
+                    self.values.push(0.0);
+                    self.keys.len() - 1
+                })
+            })
+            .collect()
+    }
+
+    /// Every registered sin(omega t + phase) at t (computed when t changed).
+    pub fn at(&mut self, t: f64) -> &[f64] {
+        if self.at.map_or(true, |a| a.to_bits() != t.to_bits()) {
+            for (v, (w, phase)) in self.values.iter_mut().zip(&self.keys) {
+                *v = (w * t + phase).sin();
+            }
+            self.at = Some(t);
+        }
+        &self.values
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -213,6 +271,37 @@ mod tests {
             }
         }
         assert_eq!(s.breakpoints(), vec![1.0, 3.0, 2.5]);
+    }
+
+    #[test]
+    fn a_sine_bank_gives_every_signal_its_own_value_to_the_bit() {
+        let sig = |sines: Vec<Sine>| {
+            Signal::Analytic(Analytic {
+                offset: 0.25,
+                sines,
+                ramps: vec![[0.5, 1.5, 2.0]],
+                steps: vec![[1.0, 3.0]],
+            })
+        };
+        // The Fig. 25 forcing on both wheels: shared frequencies, other amplitudes; and a
+        // phase that makes a third sinusoid.
+        let a = sig(vec![[10.0, 200.0, 0.0], [0.5, 300.0, 0.0]]);
+        let b = sig(vec![[10.0, 200.0, 0.0], [1.5, 300.0, 0.0]]);
+        let c = sig(vec![[1.5, 300.0, 0.7]]);
+        let mut bank = SineBank::default();
+        let (ia, ib, ic) = (bank.register(&a), bank.register(&b), bank.register(&c));
+        assert_eq!((&ia, &ib, &ic), (&vec![0, 1], &vec![0, 1], &vec![2]));
+        assert!(bank.register(&Signal::constant(1.0)).is_empty());
+        for t in [0.0, 0.3, 1.0, 1.2, 7.77, 1e3] {
+            let sines = bank.at(t).to_vec();
+            for (s, i) in [(&a, &ia), (&b, &ib), (&c, &ic)] {
+                assert_eq!(s.value_from(t, &sines, i).to_bits(), s.value(t).to_bits());
+            }
+        }
+        // A new time recomputes; the same time again keeps the values.
+        let v = bank.at(2.0).to_vec();
+        assert_eq!(v[0], (200.0f64 * 2.0).sin());
+        assert_eq!(bank.at(2.0), &v[..]);
     }
 
     #[test]

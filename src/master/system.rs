@@ -6,7 +6,7 @@
 //! only after every input it depends on was set. A cycle is an algebraic loop and refused.
 use super::description::VarType;
 use super::instance::{CallError, Instance};
-use super::signal::Signal;
+use super::signal::{Signal, SineBank};
 
 /// A component written in Rust: algebraic, its outputs a function of time and inputs.
 pub trait Block {
@@ -21,6 +21,13 @@ pub trait Block {
 pub struct Port {
     pub node: usize,
     pub var: u32,
+}
+
+/// A variable of a system, resolved ([`System::probe`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Probe {
+    Fmu { node: usize, vr: u32, ty: VarType },
+    Block(Port),
 }
 
 pub enum Node<'a> {
@@ -48,6 +55,8 @@ struct Driven {
     node: usize,
     vrs: Vec<u32>,
     signals: Vec<Signal>,
+    /// Where each signal's sinusoids are in the system's [`SineBank`].
+    sine_index: Vec<Vec<usize>>,
     values: Vec<f64>,
 }
 
@@ -81,6 +90,7 @@ pub struct System<'a> {
     /// (from, to), in propagation order.
     links: Vec<(Port, Port)>,
     driven: Vec<Driven>,
+    sines: SineBank,
 }
 
 impl<'a> System<'a> {
@@ -89,6 +99,7 @@ impl<'a> System<'a> {
             nodes: Vec::new(),
             links: Vec::new(),
             driven: Vec::new(),
+            sines: SineBank::default(),
         }
     }
 
@@ -185,16 +196,19 @@ impl<'a> System<'a> {
         {
             return Err(format!("{path} is driven twice"));
         }
+        let index = self.sines.register(&signal);
         match self.driven.iter_mut().find(|d| d.node == p.node) {
             Some(d) => {
                 d.vrs.push(p.var);
                 d.signals.push(signal);
+                d.sine_index.push(index);
                 d.values.push(0.0);
             }
             None => self.driven.push(Driven {
                 node: p.node,
                 vrs: vec![p.var],
                 signals: vec![signal],
+                sine_index: vec![index],
                 values: vec![0.0],
             }),
         }
@@ -307,11 +321,13 @@ impl<'a> System<'a> {
 
     /// Set every signal-driven input at time t.
     pub fn apply_signals(&mut self, t: f64) -> Result<(), Failure> {
-        for k in 0..self.driven.len() {
-            let d = &mut self.driven[k];
-            for (v, s) in d.values.iter_mut().zip(&d.signals) {
-                *v = s.value(t);
+        let sines = self.sines.at(t);
+        for d in &mut self.driven {
+            for ((v, s), index) in d.values.iter_mut().zip(&d.signals).zip(&d.sine_index) {
+                *v = s.value_from(t, sines, index);
             }
+        }
+        for k in 0..self.driven.len() {
             let d = &self.driven[k];
             if let Node::Fmu(i) = &self.nodes[d.node] {
                 if let Err(e) = i.set_real(&d.vrs, &d.values) {
@@ -413,16 +429,40 @@ impl<'a> System<'a> {
 
     /// The value of `component.variable` (an FMU variable as a number, or a block output).
     pub fn value(&mut self, t: f64, path: &str) -> Result<f64, String> {
+        let p = self.probe(path)?;
+        self.read_probe(t, p)
+    }
+
+    /// `component.variable` resolved once, for reading it again and again.
+    pub fn probe(&self, path: &str) -> Result<Probe, String> {
         let (c, v) = path
             .split_once('.')
             .ok_or_else(|| format!("{path:?} is not component.variable"))?;
         let node = self.node(c)?;
         match &self.nodes[node] {
-            Node::Fmu(i) => i.get_number(v),
-            Node::Block { .. } => {
-                let p = self.port(path, true)?;
-                self.read(t, p).map_err(|e| e.to_string())
+            Node::Fmu(i) => {
+                let var = i.md.variable(v)?;
+                if var.var_type == VarType::String {
+                    return Err(format!("{path} is a String"));
+                }
+                Ok(Probe::Fmu {
+                    node,
+                    vr: var.vr,
+                    ty: var.var_type,
+                })
             }
+            Node::Block { .. } => Ok(Probe::Block(self.port(path, true)?)),
+        }
+    }
+
+    /// The value of a [`System::probe`] at the current point (time t for blocks).
+    pub fn read_probe(&mut self, t: f64, p: Probe) -> Result<f64, String> {
+        match p {
+            Probe::Fmu { node, vr, ty } => match &self.nodes[node] {
+                Node::Fmu(i) => i.get_number_of(vr, ty).map_err(|e| e.to_string()),
+                Node::Block { .. } => unreachable!("a probe of an FMU"),
+            },
+            Probe::Block(port) => self.read(t, port).map_err(|e| e.to_string()),
         }
     }
 }

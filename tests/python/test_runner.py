@@ -193,3 +193,73 @@ def test_runner_runs_the_closed_loop_system_in_both_interfaces(rust_runner, tmp_
     # By 12 s the robot has passed (16, 0) and turned left towards (16, 16).
     assert cs["y_G"][-1] > 2.0 and np.max(cs["x_G"]) > 12.0
     assert np.max(cs["T_A"]) < 363.0 and np.max(cs["T_B"]) < 363.0
+
+
+SPECTRUM_SCENARIO = """
+name = "pytest_spectrum"
+stop_time = 6.0
+output_interval = 0.5
+rtol = 1e-8
+atol = 1e-10
+[parameters]
+drive_mode = 2
+m_G = 0.1
+[start]
+v = 2.0
+[inputs]
+v_ref = 2.0
+[forcing]
+where = "always"
+delta1 = 10.0
+omega1 = 200.0
+omega2 = 300.0
+delta2_A = 0.5
+delta2_B = 0.5
+rho = 0.0
+[analysis]
+transient = 3.0
+lyapunov = true
+spectrum = true
+asymmetry = 1e-6
+"""
+
+
+def _kaplan_yorke(exponents):
+    total = 0.0
+    for j, lam in enumerate(exponents):
+        if total + lam < 0.0:
+            return j + total / abs(lam)
+        total += lam
+    return float(len(exponents))
+
+
+def test_runner_reports_the_lyapunov_spectrum(rust_runner, fmu_path, tmp_path):
+    """`spectrum = true` in [analysis]: the runner integrates the tangent dynamics beside its
+    run and reports the six exponents of the dynamic states, which sum to the mean trace of
+    the Jacobian (Liouville), in its output and in the --summary record."""
+    import json
+
+    scenario = tmp_path / "pytest_spectrum.toml"
+    scenario.write_text(SPECTRUM_SCENARIO)
+    summary = tmp_path / "summary.json"
+    r = subprocess.run([str(rust_runner), "run", "--no-build", "--summary-only", "--summary",
+                        str(summary), str(scenario)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "Lyapunov spectrum      = " in r.stdout, r.stdout
+    rec = json.loads(summary.read_text())["runs"][0]
+    spec = rec["spectrum"]
+    assert len(spec) == 6 and spec == sorted(spec, reverse=True), spec
+    # The sum of the exponents is the phase-space contraction rate (measured to 1e-9 1/s).
+    assert abs(sum(spec) - rec["trace_mean"]) < 1e-6 * max(1.0, abs(rec["trace_mean"])), rec
+    assert rec["trace_mean"] < 0.0  # the damped robot contracts phase space
+    assert rec["kaplan_yorke"] == pytest.approx(_kaplan_yorke(spec), abs=1e-12)
+    assert rec["spectrum_error"] is None and rec["lyapunov"] is not None
+    # Inputs that depend on the position have no tangent dynamics of this kind: said, not run.
+    patched = SPECTRUM_SCENARIO.replace('where = "always"', 'where = "patches"') + \
+        "[terrain]\npatches = [[0.0, 100.0, -1.0, 1.0]]\n"
+    scenario.write_text(patched)
+    r = subprocess.run([str(rust_runner), "run", "--no-build", "--summary-only", "--summary",
+                        str(summary), str(scenario)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    rec = json.loads(summary.read_text())["runs"][0]
+    assert rec["spectrum"] is None and "soil patches" in rec["spectrum_error"], rec

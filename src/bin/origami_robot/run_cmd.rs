@@ -7,7 +7,7 @@ use serde_json::{json, Map, Value};
 
 use origami_robot::master::ssp::Ssp;
 use origami_robot::master::{
-    self, Fmu, Interface, MeSim, Recorder, RunOptions, Scenario, Trajectory,
+    self, lyapunov, Fmu, Interface, MeSim, Recorder, RunOptions, Scenario, Trajectory,
 };
 use origami_robot::plot::{self, Panel, Series, BLUE, RED};
 
@@ -130,6 +130,26 @@ fn run_scenario(
         if let Some(l) = r.lyapunov {
             println!("  largest Lyapunov exp.  = {l:.3} 1/s");
         }
+        // The full spectrum from the tangent dynamics: a second integration, over the window.
+        let spectrum =
+            (case.spectrum && o.interface == Interface::ModelExchange && r.failed.is_none())
+                .then(|| lyapunov::spectrum(&fmu, case, &lyapunov::ROBOT_DYNAMIC_STATES));
+        match &spectrum {
+            Some(Ok(s)) => {
+                let e: Vec<String> = s.exponents.iter().map(|l| format!("{l:.3}")).collect();
+                println!(
+                    "  Lyapunov spectrum      = {} 1/s over {:.1} s; sum {:.4} against the mean \
+                     trace {:.4} 1/s; Kaplan-Yorke dimension {:.2}",
+                    e.join(", "),
+                    s.time,
+                    s.exponents.iter().sum::<f64>(),
+                    s.trace_mean,
+                    s.kaplan_yorke()
+                );
+            }
+            Some(Err(e)) => println!("  Lyapunov spectrum      : not computed: {e}"),
+            None => {}
+        }
         if let Some((t, why)) = &r.stopped {
             println!("  stopped early at t = {t} s: {why}");
         }
@@ -137,7 +157,9 @@ fn run_scenario(
         let key = sc.sweep.as_ref().map(|s| s.key.as_str());
         match summary.as_deref_mut() {
             Some(records) => {
-                records.push(record(file, &label, k + 1, key, *value, case, &r));
+                let mut rec = record(file, &label, k + 1, key, *value, case, &r);
+                add_spectrum(&mut rec, spectrum.as_ref());
+                records.push(rec);
                 if let Some((t, why)) = &r.failed {
                     eprintln!("origami-robot: {label} stopped at t = {t}: {why}");
                     failed += 1;
@@ -222,6 +244,26 @@ fn record(
     })
 }
 
+/// The spectrum's fields of a summary record (null when not asked for).
+fn add_spectrum(rec: &mut Value, s: Option<&Result<lyapunov::Spectrum, String>>) {
+    let (spectrum, trace, dim, err) = match s {
+        Some(Ok(s)) => (
+            json!(s.exponents),
+            json!(s.trace_mean),
+            json!(s.kaplan_yorke()),
+            Value::Null,
+        ),
+        Some(Err(e)) => (Value::Null, Value::Null, Value::Null, json!(e)),
+        None => (Value::Null, Value::Null, Value::Null, Value::Null),
+    };
+    if let Value::Object(m) = rec {
+        m.insert("spectrum".into(), spectrum);
+        m.insert("trace_mean".into(), trace);
+        m.insert("kaplan_yorke".into(), dim);
+        m.insert("spectrum_error".into(), err);
+    }
+}
+
 /// The record of a scenario file that could not be run at all.
 fn error_record(file: &Path, message: &str) -> Value {
     json!({
@@ -233,6 +275,7 @@ fn error_record(file: &Path, message: &str) -> Value {
         "final": {},
         "stats": {},
         "lyapunov": Value::Null,
+        "spectrum": Value::Null,
         "wall_time": 0.0,
     })
 }
