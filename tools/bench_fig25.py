@@ -1,10 +1,10 @@
 """10 s of the Fig. 25 forcing at rtol 1e-10, side by side in one run: the runner's Model
 Exchange master (forcing analytic, inside the right-hand side), the same through the FMU's
 Co-Simulation interface, and fmpy's CVode on the same FMU and tolerance. fmpy takes the
-forcing as a table and sets inputs only at output points (every 2 ms here, the scenario's
-output interval), so its forcing is a staircase: the same work per simulated second, not the
-same ODE. Measured: at 2 ms CVode stops with "mxstep steps taken" (500 steps per output
-interval are not enough at rtol 1e-10), and at 0.1 ms fmpy's Python loop dominates (575 s).
+forcing as a table and sets inputs at output points and inside CVode's root function (the FMU
+has event indicators), never in the right-hand side, so its forcing jumps at CVode's step
+ends: measured, CVode stops with "mxstep steps taken" after about 0.1 ms at rtol 1e-10 (also
+1e-9 and 1e-8), whatever the output interval (README, "Using the FMU in fmpy").
 So fmpy runs only with --fmpy-output H. Prints wall times and the ratios.
 
     .venv/bin/python tools/bench_fig25.py [--repeat 3]

@@ -168,6 +168,33 @@ def test_fmpy_cvode_with_its_default_settings(fmu_path):
     assert res["time"][-1] == pytest.approx(1.0)
 
 
+def test_fmpy_cvode_cannot_follow_the_papers_forcing_as_an_input(fmu_path):
+    """What the README says of fmpy 0.3.32: its CVode sets inputs at output points and in its
+    root function (this FMU has event indicators), never in the right-hand side, so the Fig. 25
+    soil forcing given as an input table jumps under CVode at its own step ends and CVode gives
+    up within the first output interval; the same FMU with the forcing held constant runs, and
+    through Co-Simulation (the inputs ramped inside each step) the forcing is followed."""
+    import fmpy.sundials
+    from fmpy import simulate_fmu
+
+    t = np.arange(0.0, 0.1 + 5e-5, 1e-4)
+    force = lambda d2: 10.0 * np.sin(200.0 * t) + d2 * np.sin(300.0 * t)
+    signal = np.array(list(zip(t, force(0.5), force(1.5))),
+                      dtype=[("time", np.float64), ("F_A", np.float64), ("F_B", np.float64)])
+    start = {"drive_mode": 2, "lift_off": 1, "v": 2.0, "v_ref": 2.0}
+    run = lambda **kw: simulate_fmu(str(fmu_path), stop_time=0.1, output_interval=2e-3,
+                                    relative_tolerance=1e-10, output=["R_A", "R_B"],
+                                    set_stop_time=False, **kw)
+    assert "self.input.apply(t)" in open(fmpy.sundials.__file__).read()
+    with pytest.raises(Exception, match="mxstep"):
+        run(fmi_type="ModelExchange", solver="CVode", start_values=start, input=signal)
+    held = run(fmi_type="ModelExchange", solver="CVode", start_values={**start, "F_A": 3.0})
+    assert held["time"][-1] == pytest.approx(0.1)
+    cs = run(fmi_type="CoSimulation", start_values=start, input=signal, set_input_derivatives=True)
+    # The forcing moves the radii by millimetres, differently on the two wheels (delta2).
+    assert np.ptp(cs["R_A"]) > 1e-3 and np.max(np.abs(cs["R_A"] - cs["R_B"])) > 1e-6
+
+
 # --- Fig. 11 through Co-Simulation -----------------------------------------------------------
 
 FIG11_OUTPUT = ["Phi", "x_G", "y_G", "R_A", "R_B", "v"]
