@@ -173,7 +173,8 @@ def test_fmpy_cvode_cannot_follow_the_papers_forcing_as_an_input(fmu_path):
     root function (this FMU has event indicators), never in the right-hand side, so the Fig. 25
     soil forcing given as an input table jumps under CVode at its own step ends and CVode gives
     up within the first output interval; the same FMU with the forcing held constant runs, and
-    through Co-Simulation (the inputs ramped inside each step) the forcing is followed."""
+    so does Co-Simulation (the inputs held over each communication step, the FMU's own solver
+    restarting at each)."""
     import fmpy.sundials
     from fmpy import simulate_fmu
 
@@ -190,7 +191,9 @@ def test_fmpy_cvode_cannot_follow_the_papers_forcing_as_an_input(fmu_path):
         run(fmi_type="ModelExchange", solver="CVode", start_values=start, input=signal)
     held = run(fmi_type="ModelExchange", solver="CVode", start_values={**start, "F_A": 3.0})
     assert held["time"][-1] == pytest.approx(0.1)
-    cs = run(fmi_type="CoSimulation", start_values=start, input=signal, set_input_derivatives=True)
+    # (fmpy 0.3.32 cannot pass the derivatives of two inputs: set_input_derivatives=True
+    # raises "Can only assign sequence of same size"; they are held over each step here.)
+    cs = run(fmi_type="CoSimulation", start_values=start, input=signal)
     # The forcing moves the radii by millimetres, differently on the two wheels (delta2).
     assert np.ptp(cs["R_A"]) > 1e-3 and np.max(np.abs(cs["R_A"] - cs["R_B"])) > 1e-6
 
