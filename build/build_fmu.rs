@@ -1,8 +1,13 @@
 //! `cargo run --release --bin build-fmu`: builds the FMU libraries (the crates under `fmus/`)
-//! with cargo, then packs `target/fmu/<id>.fmu` for each. An optional argument overrides the
-//! output directory; `--no-cargo` packs libraries built before.
+//! with cargo, for the host and for every other platform whose cross toolchain is installed
+//! (`src/platform.rs`; one line names those left out and how to add them), then packs
+//! `target/fmu/<id>.fmu` for each with one binary per platform. An optional argument
+//! overrides the output directory; `--no-cargo` packs libraries built before (the host's,
+//! and those of the other platforms that are all present).
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use origami_robot::packaging;
 
 fn main() -> ExitCode {
     let mut dir = None;
@@ -15,14 +20,17 @@ fn main() -> ExitCode {
         }
     }
     let run = || -> Result<Vec<PathBuf>, String> {
-        if cargo {
-            origami_robot::packaging::cargo_build_libraries()?;
-        }
+        let platforms = if cargo {
+            packaging::cargo_build_libraries()?
+        } else {
+            packaging::built_platforms()
+        };
         let dir = match dir {
             Some(d) => d,
-            None => origami_robot::packaging::default_fmu_dir()?,
+            None => packaging::default_fmu_dir()?,
         };
-        origami_robot::packaging::build_fmus(&dir)
+        println!("platforms: {}", packaging::platform_list(&platforms));
+        packaging::build_fmus_for(&dir, &platforms)
     };
     match run() {
         Ok(paths) => {

@@ -13,6 +13,7 @@ pub mod integrate;
 pub mod master;
 pub mod model;
 pub mod packaging;
+pub mod platform;
 pub mod plot;
 pub mod robot_fmu;
 pub mod ssp;

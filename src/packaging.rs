@@ -1,14 +1,17 @@
 //! Packs the FMUs: `modelDescription.xml` (generated from the model's variable table),
-//! `binaries/linux64/<id>.so` (the cdylib of the model's crate under `fmus/`, renamed) and
+//! one binary per platform (`binaries/linux64/<id>.so`, `binaries/win64/<id>.dll`: the
+//! cdylib of the model's crate under `fmus/`, renamed; [`crate::platform`]) and
 //! `documentation/index.html` (generated from the same table).
 //!
 //! [`build_fmus`] only packs: the libraries must have been built (`cargo build --release
 //! --workspace`, or [`cargo_build_libraries`], which `cargo run --release --bin build-fmu`
-//! calls first). They are looked up in the cargo profile directory of the running
-//! executable (`target/<profile>/`).
+//! calls first, for the host and for every other platform whose toolchain is installed).
+//! They are looked up in the cargo profile directory of the running executable
+//! (`target/<profile>/`, `target/<triple>/<profile>/` for a cross build).
 use crate::fmi2::guid::guid_attribute;
 use crate::fmu::{documentation_html, FmuModel};
 use crate::heater_fmu::HeaterFmu;
+use crate::platform::{self, Platform};
 use crate::robot_fmu::RobotFmu;
 use crate::steering_fmu::SteeringFmu;
 use std::io::Write as _;
@@ -21,9 +24,14 @@ pub const FMUS: &[(&str, &str)] = &[
     ("fmu-steering", "Steering"),
 ];
 
-/// How cargo names the cdylib of a model.
+/// How cargo names the cdylib of a model on the host.
 pub fn library_file(identifier: &str) -> String {
-    format!("lib{identifier}.so")
+    host_platform().library_file(identifier)
+}
+
+/// The platform of the running program (packaging runs on one of [`platform::PLATFORMS`]).
+pub fn host_platform() -> &'static Platform {
+    platform::host().unwrap_or(&platform::LINUX_X86_64)
 }
 
 /// The cargo profile directory (`target/<profile>`) of the running executable.
@@ -52,8 +60,26 @@ pub fn default_fmu_dir() -> Result<PathBuf, String> {
 }
 
 /// Build the FMU libraries with cargo, in the profile of the running executable (the
-/// `xtask` way: `cargo run --bin build-fmu` builds the binary, which builds the libraries).
-pub fn cargo_build_libraries() -> Result<(), String> {
+/// `xtask` way: `cargo run --bin build-fmu` builds the binary, which builds the libraries):
+/// for the host, then for every other FMI 2.0 platform whose toolchain is installed
+/// ([`platform::fmi2_cross_platforms`]). Prints one line naming the platforms left out and
+/// how to add them. Returns the platforms built, the host first.
+pub fn cargo_build_libraries() -> Result<Vec<&'static Platform>, String> {
+    let (cross, left_out) = platform::fmi2_cross_platforms();
+    cargo_build_for(None)?;
+    for p in &cross {
+        cargo_build_for(Some(p))?;
+    }
+    if let Some(line) = platform::left_out_line(&left_out, true) {
+        println!("{line}");
+    }
+    let mut built = vec![host_platform()];
+    built.extend(cross);
+    Ok(built)
+}
+
+/// `cargo build [--release] [--target <triple>] -p <each FMU crate>`.
+pub fn cargo_build_for(target: Option<&Platform>) -> Result<(), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let profile = profile_dir()?;
     let release = profile.file_name().is_some_and(|n| n == "release");
@@ -63,6 +89,9 @@ pub fn cargo_build_libraries() -> Result<(), String> {
         .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml"));
     if release {
         cmd.arg("--release");
+    }
+    if let Some(p) = target {
+        cmd.args(["--target", p.triple]);
     }
     for (package, _) in FMUS {
         cmd.args(["-p", package]);
@@ -74,34 +103,77 @@ pub fn cargo_build_libraries() -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "cargo build of the FMU libraries failed ({status})"
+            "cargo build of the FMU libraries{} failed ({status})",
+            target.map_or(String::new(), |p| format!(" for {}", p.triple))
         ))
     }
+}
+
+/// The platforms whose libraries of every FMU were built in this profile: the host, and
+/// the other FMI 2.0 platforms that have them (for `build-fmu --no-cargo`).
+pub fn built_platforms() -> Vec<&'static Platform> {
+    let mut built = vec![host_platform()];
+    for &p in platform::PLATFORMS {
+        if p.is_host() || p.fmi2_dir.is_none() {
+            continue;
+        }
+        let present = FMUS
+            .iter()
+            .all(|(_, id)| platform_library_path(p, id).is_ok_and(|path| path.is_file()));
+        if present {
+            built.push(p);
+        }
+    }
+    built
+}
+
+/// Where the library of model `identifier` for platform `p` is built in this profile.
+pub fn platform_library_path(p: &Platform, identifier: &str) -> Result<PathBuf, String> {
+    let profile = profile_dir()?;
+    let (Some(name), Some(target)) = (profile.file_name(), profile.parent()) else {
+        return Err(format!(
+            "{} is no cargo profile directory",
+            profile.display()
+        ));
+    };
+    let dir = p.profile_dir(target, &name.to_string_lossy());
+    Ok(dir.join(p.library_file(identifier)))
 }
 
 fn contains(haystack: &[u8], needle: &[u8]) -> bool {
     haystack.windows(needle.len()).any(|w| w == needle)
 }
 
-/// The shared library of model `M` built in this profile, checked to carry the GUID
-/// compiled into this crate (otherwise it was built from another model description).
+/// The shared library of model `M` built in this profile for the host, checked to carry
+/// the GUID compiled into this crate (otherwise it was built from another model
+/// description).
 pub fn find_library<M: FmuModel>() -> Result<PathBuf, String> {
+    find_platform_library::<M>(host_platform())
+}
+
+/// [`find_library`] for platform `p`.
+pub fn find_platform_library<M: FmuModel>(p: &Platform) -> Result<PathBuf, String> {
     let info = M::info();
-    let file = library_file(info.identifier);
-    let profile = profile_dir()?;
-    let path = profile.join(&file);
+    let path = platform_library_path(p, info.identifier)?;
+    let build = if p.is_host() {
+        "`cargo build --release --workspace` or `cargo run --release --bin build-fmu`".to_owned()
+    } else {
+        format!(
+            "`cargo run --release --bin build-fmu` (with the {} toolchain)",
+            p.triple
+        )
+    };
     if !path.is_file() {
         return Err(format!(
-            "{file} not found in {}; build it with `cargo build --release --workspace` or \
-             `cargo run --release --bin build-fmu`",
-            profile.display()
+            "{} not found; build it with {build}",
+            path.display()
         ));
     }
     let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     if !contains(&bytes, info.guid.as_bytes()) {
         return Err(format!(
             "{} is stale: it was not built from the current modelDescription/{}.xml (GUID {}); \
-             rebuild it with `cargo build --release --workspace`",
+             rebuild it with {build}",
             path.display(),
             info.identifier,
             info.guid
@@ -128,17 +200,43 @@ pub fn checked_model_description<M: FmuModel>() -> Result<String, String> {
     Ok(xml)
 }
 
-/// Build `<out_dir>/<id>.fmu` for model `M` and return its path.
+/// Build `<out_dir>/<id>.fmu` for model `M` with the host's binary only, and return its
+/// path.
 pub fn build_fmu<M: FmuModel>(out_dir: &Path) -> Result<PathBuf, String> {
+    build_fmu_for::<M>(out_dir, &[host_platform()])
+}
+
+/// The platforms an FMI 2.0 FMU carries, for its documentation: `linux64, win64`.
+pub fn platform_list(platforms: &[&Platform]) -> String {
+    let dirs: Vec<&str> = platforms.iter().filter_map(|p| p.fmi2_dir).collect();
+    dirs.join(", ")
+}
+
+/// Build `<out_dir>/<id>.fmu` for model `M` with a binary for each of `platforms` (each
+/// must have an FMI 2.0 folder), and return its path.
+pub fn build_fmu_for<M: FmuModel>(
+    out_dir: &Path,
+    platforms: &[&Platform],
+) -> Result<PathBuf, String> {
     let id = M::info().identifier;
     let xml = checked_model_description::<M>()?;
-    let library = find_library::<M>()?;
-    let so =
-        std::fs::read(&library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    let mut binaries = vec![];
+    for p in platforms {
+        let entry = p
+            .fmi2_binary(id)
+            .ok_or_else(|| format!("FMI 2.0 has no binaries folder for {}", p.triple))?;
+        let library = find_platform_library::<M>(p)?;
+        let bytes = std::fs::read(&library)
+            .map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+        binaries.push((entry, bytes));
+    }
     let html = documentation_html::<M>(
         id,
-        "FMI 2.0 Model Exchange and Co-Simulation (an embedded error-controlled \
-         Dormand–Prince 5(4) solver), binaries for linux64",
+        &format!(
+            "FMI 2.0 Model Exchange and Co-Simulation (an embedded error-controlled \
+             Dormand–Prince 5(4) solver), binaries for {}",
+            platform_list(platforms)
+        ),
     )
     .map_err(|e| format!("cannot generate the documentation: {e}"))?;
     std::fs::create_dir_all(out_dir)
@@ -155,15 +253,12 @@ pub fn build_fmu<M: FmuModel>(out_dir: &Path) -> Result<PathBuf, String> {
         ".{id}.fmu.{}.{thread}.{nanos}.tmp",
         std::process::id()
     ));
-    let result = write_zip(
-        &tmp,
-        &[
-            ("modelDescription.xml", xml.as_bytes(), 0o644),
-            (&format!("binaries/linux64/{id}.so"), &so, 0o755),
-            ("documentation/index.html", html.as_bytes(), 0o644),
-        ],
-    )
-    .and_then(|_| {
+    let mut files: Vec<(&str, &[u8], u32)> = vec![("modelDescription.xml", xml.as_bytes(), 0o644)];
+    for (entry, bytes) in &binaries {
+        files.push((entry, bytes, 0o755));
+    }
+    files.push(("documentation/index.html", html.as_bytes(), 0o644));
+    let result = write_zip(&tmp, &files).and_then(|_| {
         std::fs::rename(&tmp, &path)
             .map_err(|e| format!("cannot move the FMU to {}: {e}", path.display()))
     });
@@ -173,12 +268,17 @@ pub fn build_fmu<M: FmuModel>(out_dir: &Path) -> Result<PathBuf, String> {
     result.map(|_| path)
 }
 
-/// Pack every FMU of the project into `out_dir`.
+/// Pack every FMU of the project into `out_dir` with the host's binaries only.
 pub fn build_fmus(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    build_fmus_for(out_dir, &[host_platform()])
+}
+
+/// Pack every FMU of the project into `out_dir`, with a binary for each of `platforms`.
+pub fn build_fmus_for(out_dir: &Path, platforms: &[&Platform]) -> Result<Vec<PathBuf>, String> {
     Ok(vec![
-        build_fmu::<RobotFmu>(out_dir)?,
-        build_fmu::<HeaterFmu>(out_dir)?,
-        build_fmu::<SteeringFmu>(out_dir)?,
+        build_fmu_for::<RobotFmu>(out_dir, platforms)?,
+        build_fmu_for::<HeaterFmu>(out_dir, platforms)?,
+        build_fmu_for::<SteeringFmu>(out_dir, platforms)?,
     ])
 }
 

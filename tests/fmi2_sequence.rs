@@ -229,43 +229,72 @@ fn wrong_or_missing_guid_and_name_are_rejected() {
     }
 }
 
+/// Resource locations: every accepted form names the same folder (and the FMU says that it
+/// is one), a URI it cannot use is logged as a warning and ignored, NULL means none.
 #[test]
 fn resource_locations() {
-    for uri in [
-        None,
-        Some("file:/tmp/res"),
-        Some("file:///tmp/res"),
-        Some("file:////tmp/res"),
-        Some("file://localhost/tmp/res"),
-        Some("file:///tmp/with%20space/res"),
-        Some("http://example.com/res"),
+    let dir = tempfile::Builder::new()
+        .prefix("res Ünï ロボ %#-")
+        .tempdir()
+        .unwrap();
+    let folder = dir.path().join("resources");
+    std::fs::create_dir(&folder).unwrap();
+    let folder_text = folder.to_str().unwrap();
+    let escaped = origami_robot::master::file_uri(&folder);
+    let raw = format!("file://{folder_text}");
+    let cases: Vec<(Option<String>, String)> = vec![
+        (None, "(resources: none)".into()),
+        (
+            Some(escaped.clone()),
+            format!("(resources: {folder_text}, a folder)"),
+        ),
+        (
+            Some(escaped.replacen("file://", "file:", 1)),
+            format!("(resources: {folder_text}, a folder)"),
+        ),
+        (
+            Some(escaped.replacen("file://", "file:////", 1)),
+            format!("(resources: {folder_text}, a folder)"),
+        ),
+        (
+            Some(escaped.replacen("file://", "file://localhost", 1)),
+            format!("(resources: {folder_text}, a folder)"),
+        ),
+        (Some(raw), format!("(resources: {folder_text}, a folder)")),
+        (
+            Some("file:///no/such/dir".into()),
+            "(resources: /no/such/dir, not found)".into(),
+        ),
+    ];
+    for (uri, wanted) in cases {
+        let f =
+            Fmu::try_new("r", GUID, uri.as_deref()).unwrap_or_else(|l| panic!("{uri:?}: {l:?}"));
+        let log = f.messages();
+        assert!(log.contains(&wanted), "{uri:?}: {log}");
+        assert!(!log.contains("ignoring"), "{uri:?}: {log}");
+        f.setup_init();
+    }
+    for (uri, why) in [
+        ("http://example.com/res", "not a file: URI"),
+        ("file://server/share/res", "it names the host \"server\""),
+        ("file:///tmp/bad%zz", "a bad percent escape"),
+        ("file:///tmp/%FF", "not UTF-8"),
     ] {
-        let f = Fmu::try_new("r", GUID, uri).unwrap_or_else(|l| panic!("{uri:?}: {l:?}"));
+        let f = Fmu::try_new("r", GUID, Some(uri)).unwrap_or_else(|l| panic!("{uri:?}: {l:?}"));
+        let log = f.messages();
+        assert!(
+            log.contains(&format!("ignoring resource location {uri:?} ({why}")),
+            "{uri}: {log}"
+        );
+        assert!(log.contains("(resources: none)"), "{uri}: {log}");
         f.setup_init();
     }
     use std::path::Path;
     assert_eq!(
-        resource_path("file:/tmp/res").as_deref(),
-        Some(Path::new("/tmp/res"))
-    );
-    assert_eq!(
-        resource_path("file:///tmp/res").as_deref(),
-        Some(Path::new("/tmp/res"))
-    );
-    assert_eq!(
-        resource_path("file:////tmp/res").as_deref(),
-        Some(Path::new("/tmp/res"))
-    );
-    assert_eq!(
-        resource_path("file://localhost/tmp/r").as_deref(),
-        Some(Path::new("/tmp/r"))
-    );
-    assert_eq!(
-        resource_path("file:///tmp/a%20b%25c").as_deref(),
+        resource_path("file:///tmp/a%20b%25c").ok().as_deref(),
         Some(Path::new("/tmp/a b%c"))
     );
-    assert_eq!(resource_path("file:///tmp/bad%zz"), None);
-    assert_eq!(resource_path("http://x/y"), None);
+    assert!(resource_path("file:///tmp/bad%zz").is_err());
 }
 
 /// fmi2SetTime past the stop time: integrators overshoot it (fmpy's CVODE does), so the FMU

@@ -85,21 +85,28 @@ pub unsafe fn instantiate<M: FmuModel>(
             Some(_) => {}
         }
         let resources = cstr(fmuResourceLocation).map(|s| s.to_string_lossy().into_owned());
-        let path = resources.as_deref().and_then(resource_path);
-        if let (Some(uri), None) = (&resources, &path) {
-            logger.log(
-                &name,
-                fmi2Status::fmi2Warning,
-                Category::Warning,
-                &format!("fmi2Instantiate: ignoring resource location {uri:?} (not a file: URI)"),
-            );
-        }
+        let path = match resources.as_deref().map(resource_path) {
+            None => None,
+            Some(Ok(p)) => Some(p),
+            Some(Err(why)) => {
+                logger.log(
+                    &name,
+                    fmi2Status::fmi2Warning,
+                    Category::Warning,
+                    &format!(
+                        "fmi2Instantiate: ignoring resource location {:?} ({why})",
+                        resources.as_deref().unwrap_or_default()
+                    ),
+                );
+                None
+            }
+        };
         match Instance::<M>::new(name, logger, interface, path) {
             Ok(inst) => {
-                let where_ = inst
-                    .resource_path
-                    .as_ref()
-                    .map_or("none".to_owned(), |p| p.display().to_string());
+                let where_ = inst.resource_path.as_ref().map_or("none".to_owned(), |p| {
+                    let kind = if p.is_dir() { "a folder" } else { "not found" };
+                    format!("{}, {kind}", p.display())
+                });
                 inst.log_event(&format!(
                     "instantiated {} for {interface:?} (resources: {where_})",
                     info.identifier

@@ -4,7 +4,8 @@
 //! The logger. FMI 2.0's logger is a C variadic function, which stable Rust cannot define.
 //! The master passes a six-argument function instead: on x86_64 System V and AAPCS64 Linux
 //! the first six integer and pointer arguments of a variadic call travel in the same
-//! registers as for a plain call, so it receives the format and its first argument. FMUs of
+//! registers as for a plain call, and on Windows x64 the first four in the same registers
+//! and the rest in the same stack slots, so it receives the format and its first argument. FMUs of
 //! this project always log with the format `"%s"` and the finished text as that argument;
 //! any other format is printed as it stands and its arguments are never read. On other
 //! targets only the format is printed.
@@ -99,9 +100,12 @@ unsafe extern "C" fn logger(
     if status < WARNING && !log.verbose {
         return;
     }
-    const SAME_REGISTERS: bool = cfg!(all(
-        target_os = "linux",
-        any(target_arch = "x86_64", target_arch = "aarch64")
+    const SAME_REGISTERS: bool = cfg!(any(
+        all(
+            target_os = "linux",
+            any(target_arch = "x86_64", target_arch = "aarch64")
+        ),
+        all(windows, target_arch = "x86_64")
     ));
     let fmt = text(message);
     let msg = if fmt == "%s" && SAME_REGISTERS {

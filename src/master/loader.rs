@@ -10,15 +10,14 @@ use super::api::Api;
 use super::description::ModelDescription;
 use super::instance::{Instance, Interface};
 
-/// The `binaries/` folder and library suffix of this platform.
-pub const PLATFORM: (&str, &str) = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
-    ("linux64", "so")
-} else if cfg!(all(target_os = "linux", target_arch = "x86")) {
-    ("linux32", "so")
-} else if cfg!(target_os = "macos") {
-    ("darwin64", "dylib")
-} else {
-    ("linux64", "so")
+/// The FMI 2.0 `binaries/` folder and library suffix of this platform
+/// ([`crate::platform::HOST`]).
+pub const PLATFORM: (&str, &str) = match crate::platform::HOST {
+    Some(p) => match p.fmi2_dir {
+        Some(dir) => (dir, p.lib_suffix),
+        None => (p.fmi3_dir, p.lib_suffix),
+    },
+    None => ("unknown-platform", "so"),
 };
 
 /// A loaded binary and its functions (the table is valid while the library is loaded:
@@ -43,17 +42,14 @@ pub struct Fmu {
 unsafe impl Send for Fmu {}
 unsafe impl Sync for Fmu {}
 
-/// `file:///abs/path` with every byte outside RFC 3986's unreserved set (and '/') escaped.
+/// The `file:` URI of an absolute path of this platform: `file:///abs/path` on POSIX,
+/// `file:///C:/dir` or `file://server/share` on Windows, every byte outside RFC 3986's
+/// unreserved set (and '/') escaped ([`crate::fmi2::uri::file_uri`]).
 pub fn file_uri(path: &Path) -> String {
-    let mut uri = String::from("file://");
-    for &b in path.as_os_str().as_encoded_bytes() {
-        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
-            uri.push(b as char);
-        } else {
-            uri.push_str(&format!("%{b:02X}"));
-        }
-    }
-    uri
+    crate::fmi2::uri::file_uri(
+        path.as_os_str().as_encoded_bytes(),
+        crate::fmi2::uri::Convention::HOST,
+    )
 }
 
 fn open_library(dir: &Path, identifier: &str) -> Result<Library, String> {

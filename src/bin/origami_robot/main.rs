@@ -27,10 +27,11 @@ fn project_root() -> PathBuf {
 
 const USAGE: &str = "\
 usage:
-  origami-robot [fig11] [--scenario FILE] [--no-build] [--cs]
-      build the FMUs (target/fmu/), load OrigamiRobot.fmu like an importer and run the
-      scenario (default scenarios/fig11.toml); writes target/scenarios/<name>.csv and .svg
-  origami-robot run FILE... [--no-build] [--cs | --me] [--out DIR] [--stop-time T]
+  origami-robot [fig11] [--scenario FILE] [--no-build] [--cs] [--fmu FMU] [--out DIR]
+      build the FMUs (target/fmu/), load OrigamiRobot.fmu (or FMU) like an importer and
+      run the scenario (default scenarios/fig11.toml); writes target/scenarios/<name>.csv
+      and .svg (or into DIR)
+  origami-robot run FILE... [--no-build] [--cs | --me] [--fmu FMU] [--out DIR] [--stop-time T]
                     [--cases N] [--step H] [--summary JSON] [--summary-only]
       run scenario files (.toml; every case of a sweep, or the first N) or SSP systems
       (.ssp: Co-Simulation at a communication step H, default 0.01 s, or --me: every
@@ -98,9 +99,8 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
             "--no-build" => build = false,
             "--cs" => o.interface = Interface::CoSimulation,
             "--me" if !fig11 => o.interface = Interface::ModelExchange,
-            "--out" if !fig11 => {
-                o.out_dir = PathBuf::from(it.next().ok_or("--out needs a folder")?)
-            }
+            "--out" => o.out_dir = PathBuf::from(it.next().ok_or("--out needs a folder")?),
+            "--fmu" => o.robot_fmu = PathBuf::from(it.next().ok_or("--fmu needs a file")?),
             "--stop-time" if !fig11 => o.stop_time = Some(number(a, it.next())?),
             "--step" if !fig11 => o.step = Some(number(a, it.next())?),
             "--cases" if !fig11 => o.cases = Some(number(a, it.next())? as usize),
@@ -120,8 +120,9 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
         files.push(project_root().join("scenarios").join("fig11.toml"));
     }
     if build {
-        packaging::cargo_build_libraries()?;
-        packaging::build_fmus(&fmu_dir).map_err(|e| format!("packaging the FMUs failed: {e}"))?;
+        let platforms = packaging::cargo_build_libraries()?;
+        packaging::build_fmus_for(&fmu_dir, &platforms)
+            .map_err(|e| format!("packaging the FMUs failed: {e}"))?;
     }
     if o.no_files && summary.is_none() {
         return Err("--summary-only needs --summary FILE".into());
