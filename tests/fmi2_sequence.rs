@@ -241,7 +241,8 @@ fn resource_locations() {
     std::fs::create_dir(&folder).unwrap();
     let folder_text = folder.to_str().unwrap();
     let escaped = origami_robot::master::file_uri(&folder);
-    let raw = format!("file://{folder_text}");
+    // Unescaped but for `%` itself: what importers that skip escaping send.
+    let raw = format!("file://{}", folder_text.replace('%', "%25"));
     let cases: Vec<(Option<String>, String)> = vec![
         (None, "(resources: none)".into()),
         (
@@ -278,7 +279,7 @@ fn resource_locations() {
         ("http://example.com/res", "not a file: URI"),
         ("file://server/share/res", "it names the host \"server\""),
         ("file:///tmp/bad%zz", "a bad percent escape"),
-        ("file:///tmp/%FF", "not UTF-8"),
+        ("file:///tmp/%FF", "its percent escapes are not UTF-8"),
     ] {
         let f = Fmu::try_new("r", GUID, Some(uri)).unwrap_or_else(|l| panic!("{uri:?}: {l:?}"));
         let log = f.messages();

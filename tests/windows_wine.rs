@@ -22,6 +22,55 @@ use origami_robot::platform::WINDOWS_X86_64;
 
 const FMUS: [&str; 3] = ["OrigamiRobot", "SmaHeater", "Steering"];
 
+/// FMI 2.0 (sections 2.1, 3.2 and 4.2): the common functions, those of Model Exchange and
+/// those of Co-Simulation.
+const FMI2_FUNCTIONS: [&str; 44] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
@@ -174,8 +223,10 @@ fn pe_tables(dll: &Path) -> (BTreeSet<String>, BTreeSet<String>) {
 #[test]
 #[ignore = "needs MinGW-w64, Wine and the Windows builds: scripts/test runs it"]
 fn win64_binaries_export_the_fmi2_functions_and_import_only_system_dlls() {
-    let wanted: BTreeSet<String> = Api::SYMBOLS.iter().map(|s| s.to_string()).collect();
+    let wanted: BTreeSet<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
     assert_eq!(wanted.len(), 44);
+    // The master's table is a subset (it resolves the functions it calls).
+    assert!(Api::SYMBOLS.iter().all(|s| wanted.contains(*s)));
     // KnownDLLs and API sets of Windows 10; bcryptprimitives.dll is where ProcessPrng lives.
     let system = [
         "kernel32.dll",
