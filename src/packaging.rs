@@ -109,21 +109,20 @@ pub fn cargo_build_for(target: Option<&Platform>) -> Result<(), String> {
     }
 }
 
-/// The platforms whose libraries of every FMU were built in this profile: the host, and
-/// the other FMI 2.0 platforms that have them (for `build-fmu --no-cargo`).
+/// The platforms to pack from libraries built before (`build-fmu --no-cargo`): the host,
+/// and the other FMI 2.0 platforms whose toolchain is installed and whose libraries of
+/// every FMU are there. Prints the same one line as [`cargo_build_libraries`] for the
+/// platforms left out.
 pub fn built_platforms() -> Vec<&'static Platform> {
-    let mut built = vec![host_platform()];
-    for &p in platform::PLATFORMS {
-        if p.is_host() || p.fmi2_dir.is_none() {
-            continue;
-        }
-        let present = FMUS
-            .iter()
-            .all(|(_, id)| platform_library_path(p, id).is_ok_and(|path| path.is_file()));
-        if present {
-            built.push(p);
-        }
+    let (cross, left_out) = platform::fmi2_cross_platforms();
+    if let Some(line) = platform::left_out_line(&left_out, true) {
+        println!("{line}");
     }
+    let mut built = vec![host_platform()];
+    built.extend(cross.into_iter().filter(|p| {
+        FMUS.iter()
+            .all(|(_, id)| platform_library_path(p, id).is_ok_and(|path| path.is_file()))
+    }));
     built
 }
 

@@ -263,7 +263,7 @@ fn win64_binaries_export_the_fmi2_functions_and_import_only_system_dlls() {
         assert!(imports.contains("kernel32.dll"), "{imports:?}");
         let docs = String::from_utf8(zip_entry(&fmu, "documentation/index.html")).unwrap();
         assert!(
-            docs.contains("binaries for linux64, win64"),
+            docs.contains("binaries for linux64, win64;"),
             "{id}: documentation"
         );
     }
