@@ -80,6 +80,13 @@ pub fn cargo_build_libraries() -> Result<Vec<&'static Platform>, String> {
 
 /// `cargo build [--release] [--target <triple>] -p <each FMU crate>`.
 pub fn cargo_build_for(target: Option<&Platform>) -> Result<(), String> {
+    let packages: Vec<&str> = FMUS.iter().map(|(package, _)| *package).collect();
+    cargo_build_packages(target, &packages)
+}
+
+/// `cargo build [--release] [--target <triple>] -p <package>...` in the profile of the
+/// running executable.
+pub fn cargo_build_packages(target: Option<&Platform>, packages: &[&str]) -> Result<(), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let profile = profile_dir()?;
     let release = profile.file_name().is_some_and(|n| n == "release");
@@ -93,7 +100,7 @@ pub fn cargo_build_for(target: Option<&Platform>) -> Result<(), String> {
     if let Some(p) = target {
         cmd.args(["--target", p.triple]);
     }
-    for (package, _) in FMUS {
+    for package in packages {
         cmd.args(["-p", package]);
     }
     let status = cmd

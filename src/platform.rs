@@ -218,12 +218,20 @@ pub fn find_program(program: &str) -> Option<PathBuf> {
         .find(|f| f.is_file())
 }
 
-/// The FMI 2.0 platforms to pack besides the host, after [`PLATFORMS_ENV`]: those that can
-/// be built here, and those left out with what they lack.
-pub fn fmi2_cross_platforms() -> (
+/// Platforms that can be built here, and platforms left out with what they lack.
+pub type Split = (
     Vec<&'static Platform>,
     Vec<(&'static Platform, Vec<Missing>)>,
-) {
+);
+
+/// The FMI 2.0 platforms to pack besides the host (those with an FMI 2.0 folder).
+pub fn fmi2_cross_platforms() -> Split {
+    cross_platforms(true)
+}
+
+/// The platforms to pack besides the host, after [`PLATFORMS_ENV`]: for FMI 2.0 (`fmi2`)
+/// only those with an FMI 2.0 folder, for FMI 3.0 all of them.
+pub fn cross_platforms(fmi2: bool) -> Split {
     let wanted = std::env::var(PLATFORMS_ENV).ok();
     let selected = |p: &Platform| match &wanted {
         None => true,
@@ -235,7 +243,7 @@ pub fn fmi2_cross_platforms() -> (
     let mut ready = vec![];
     let mut left_out = vec![];
     for &p in PLATFORMS {
-        if p.is_host() || p.fmi2_dir.is_none() || !selected(p) {
+        if p.is_host() || (fmi2 && p.fmi2_dir.is_none()) || !selected(p) {
             continue;
         }
         let missing = p.missing();
