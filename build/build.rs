@@ -1,6 +1,7 @@
 //! Build script: compiles the GUID of each committed `modelDescription/<id>.xml` into the
 //! library (`$OUT_DIR/guid_<id>.rs`). The test `tests/model_description.rs` checks that each
-//! committed XML equals a freshly generated one, so library, XML and FMU always agree.
+//! committed XML equals a freshly generated one, so library, XML and FMU always agree. The
+//! same for the FMI 3.0 `instantiationToken` of `modelDescription/fmi3/<id>.xml`.
 use std::{env, fs, path::Path};
 
 #[path = "../src/fmi2/guid.rs"]
@@ -33,9 +34,26 @@ fn main() {
                 NO_GUID.to_owned()
             }
         };
+        let xml3_path = format!("modelDescription/fmi3/{id}.xml");
+        println!("cargo:rerun-if-changed={xml3_path}");
+        let token = match fs::read_to_string(Path::new(&manifest).join(&xml3_path)) {
+            Ok(xml) => guid::token_of_xml(&xml).unwrap_or_else(|| {
+                println!("cargo:warning={xml3_path} has no instantiationToken; regenerate it");
+                NO_GUID.to_owned()
+            }),
+            Err(_) => {
+                println!(
+                    "cargo:warning={xml3_path} is missing; generate it with \
+                     UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test model_description"
+                );
+                NO_GUID.to_owned()
+            }
+        };
         let code = format!(
             "/// GUID of the committed modelDescription/{id}.xml (computed by build/build.rs).\n\
-             pub const GUID: &str = {guid:?};\n"
+             pub const GUID: &str = {guid:?};\n\
+             /// instantiationToken of the committed modelDescription/fmi3/{id}.xml.\n\
+             pub const TOKEN: &str = {token:?};\n"
         );
         fs::write(Path::new(&out_dir).join(format!("guid_{id}.rs")), code)
             .expect("cannot write the GUID file");

@@ -1,11 +1,12 @@
 //! The origami-wheel robot of Fonseca & Savi (Int. J. Non-Linear Mech. 125, 2020) as a pure
 //! Rust model ([`model`]) and as FMUs: the model trait and variable-table types
-//! ([`fmu`]), the FMI 2.0 layer over them ([`fmi2`]), the robot's table and trait
+//! ([`fmu`]), the FMI 2.0 layer over them ([`fmi2`]) and the FMI 3.0 layer ([`fmi3`]), the robot's table and trait
 //! implementation ([`robot_fmu`]), packaging and the integrators and scenario files used by
 //! the masters. The SMA heater ([`heater`]) and the steering controller ([`steering`]) are
 //! the other models of the coupled system. The shared libraries themselves are the crates
 //! under `fmus/`.
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu;
 pub mod heater;
 pub mod heater_fmu;

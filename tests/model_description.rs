@@ -314,3 +314,70 @@ fn exact_outputs_are_every_real_output() {
         .iter()
         .any(|n| n.is_empty() || *n == "x" || *n == "der(x)"));
 }
+
+/// Every FMU of the project as FMI 3.0: identifier, generated XML, token compiled in.
+fn models3() -> Vec<(&'static str, String, &'static str)> {
+    use origami_robot::fmi3::xml::model_description_xml as xml3;
+    vec![
+        (
+            "OrigamiRobot",
+            xml3::<RobotFmu>().expect("robot FMI 3.0 XML"),
+            origami_robot::robot_fmu::TOKEN,
+        ),
+        (
+            "SmaHeater",
+            xml3::<origami_robot::heater_fmu::HeaterFmu>().expect("heater FMI 3.0 XML"),
+            origami_robot::heater_fmu::TOKEN,
+        ),
+        (
+            "Steering",
+            xml3::<origami_robot::steering_fmu::SteeringFmu>().expect("controller FMI 3.0 XML"),
+            origami_robot::steering_fmu::TOKEN,
+        ),
+    ]
+}
+
+#[test]
+fn fmi3_committed_xml_equals_generated() {
+    for (id, xml, _) in models3() {
+        let path = format!(
+            "{}/modelDescription/fmi3/{id}.xml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+            std::fs::create_dir_all(std::path::Path::new(&path).parent().unwrap()).unwrap();
+            std::fs::write(&path, &xml).expect("write the committed XML");
+            eprintln!("wrote {path}; now rebuild so that the library gets the new token");
+            continue;
+        }
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is missing: {HOW}"));
+        assert!(
+            committed == xml,
+            "{path} differs from the FMI 3.0 XML generated from the variable table of {id}: {HOW}"
+        );
+    }
+}
+
+#[test]
+fn compiled_token_is_the_token_of_the_xml() {
+    use origami_robot::fmi2::guid::{token_attribute, token_of_xml};
+    for ((id, xml, compiled), (_, xml2, guid)) in models3().into_iter().zip(models()) {
+        let attr = token_attribute(&xml).expect("instantiationToken attribute");
+        assert_eq!(Some(attr.to_owned()), token_of_xml(&xml));
+        assert_eq!(
+            attr, compiled,
+            "{id}: the library was compiled with another instantiationToken than the generated \
+             XML has: {HOW}"
+        );
+        assert!(regex_like_uuid(attr), "token {attr} is not formatted like a UUID");
+        // The FMI 2.0 and 3.0 descriptions differ, and so do their identities.
+        assert_ne!(attr, guid, "{id}");
+        assert_eq!(guid_attribute(&xml2), Some(guid));
+        // Any content change changes the token; the token's own value does not.
+        let edited = xml.replacen("causality=\"input\"", "causality=\"input\" ", 1);
+        assert_ne!(token_of_xml(&edited), token_of_xml(&xml), "{id}");
+        let retoken = xml.replacen(attr, "whatever", 1);
+        assert_eq!(token_of_xml(&retoken), token_of_xml(&xml));
+    }
+}

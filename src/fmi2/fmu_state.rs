@@ -9,8 +9,10 @@
 //! 5 nx (5(4)) or 8 nx (DOP853) f64`, `derivative flag u8`, `nx f64` |
 //! `number of integer parameters u32` | `i32 ...` | `number of real parameters u32` |
 //! `f64 ...` | `FNV-1a 32-bit checksum of everything before it`.
-//! A blob with another magic (an FMI 3.0 state, for one), version, size, GUID or checksum is
-//! refused, and so is one whose values the FMU would refuse through fmi2SetReal.
+//! The FMI 3.0 layer writes the same layout with magic `RSFMI3ST` and its instantiationToken
+//! in place of the GUID ([`Blob`]). A blob with another magic (the other layer's, for one),
+//! version, size, GUID or checksum is refused, and so is one whose values the FMU would
+//! refuse through fmi2SetReal.
 //! Version 4 added the method byte (version 3 had no DOP853).
 use super::cosim::CsSnapshot;
 use super::instance::Interface;
@@ -18,10 +20,49 @@ use super::state::ModelState;
 use crate::fmu::{Access, FmuModel};
 use crate::integrate::{Method, Snapshot};
 
-const MAGIC: &[u8; 8] = b"RSFMI2ST";
-/// Magics of the blobs of this project's other FMI versions (refused with a clear message).
-const OTHER_MAGICS: &[(&[u8; 8], &str)] = &[(b"RSFMI3ST", "FMI 3.0")];
 const VERSION: u32 = 4;
+
+/// Which FMI layer a blob belongs to: the magic, and the model's identity in the header
+/// (the FMI 2.0 GUID or the FMI 3.0 instantiationToken). A blob of one layer is refused by
+/// the other, naming the version it came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Blob {
+    Fmi2,
+    Fmi3,
+}
+
+impl Blob {
+    const ALL: [Blob; 2] = [Blob::Fmi2, Blob::Fmi3];
+
+    pub fn magic(self) -> &'static [u8; 8] {
+        match self {
+            Blob::Fmi2 => b"RSFMI2ST",
+            Blob::Fmi3 => b"RSFMI3ST",
+        }
+    }
+
+    pub fn version_name(self) -> &'static str {
+        match self {
+            Blob::Fmi2 => "FMI 2.0",
+            Blob::Fmi3 => "FMI 3.0",
+        }
+    }
+
+    /// What identifies the model in the header.
+    fn identity<M: FmuModel>(self) -> &'static str {
+        match self {
+            Blob::Fmi2 => M::info().guid,
+            Blob::Fmi3 => M::info().token,
+        }
+    }
+
+    fn identity_name(self) -> &'static str {
+        match self {
+            Blob::Fmi2 => "GUID",
+            Blob::Fmi3 => "instantiationToken",
+        }
+    }
+}
 
 /// Everything that defines the trajectory of an instance from now on.
 #[derive(Clone)]
@@ -77,11 +118,16 @@ fn integer_params<M: FmuModel>() -> impl Iterator<Item = &'static crate::fmu::Va
 }
 
 impl<M: FmuModel> FmuState<M> {
-    /// The serialized bytes.
+    /// The serialized bytes (FMI 2.0).
     pub fn serialize(&self) -> Vec<u8> {
-        let guid = M::info().guid;
-        let mut out = Vec::with_capacity(self.serialized_size());
-        out.extend_from_slice(MAGIC);
+        self.serialize_as(Blob::Fmi2)
+    }
+
+    /// The serialized bytes for one FMI layer.
+    pub fn serialize_as(&self, kind: Blob) -> Vec<u8> {
+        let guid = kind.identity::<M>();
+        let mut out = Vec::with_capacity(self.serialized_size_as(kind));
+        out.extend_from_slice(kind.magic());
         out.extend_from_slice(&VERSION.to_le_bytes());
         out.extend_from_slice(&0u64.to_le_bytes()); // size, patched below
         out.extend_from_slice(guid.as_bytes());
@@ -134,10 +180,14 @@ impl<M: FmuModel> FmuState<M> {
     }
 
     pub fn serialized_size(&self) -> usize {
+        self.serialized_size_as(Blob::Fmi2)
+    }
+
+    pub fn serialized_size_as(&self, kind: Blob) -> usize {
         let info = M::info();
         8 + 4
             + 8
-            + info.guid.len()
+            + kind.identity::<M>().len()
             + 1
             + 4
             + 8
@@ -161,16 +211,26 @@ impl<M: FmuModel> FmuState<M> {
     /// Parse and validate a blob: header, checksum, every value as fmi2SetReal would check
     /// it, and the parameters through the model's own validation.
     pub fn deserialize(bytes: &[u8]) -> Result<FmuState<M>, String> {
+        Self::deserialize_as(bytes, Blob::Fmi2)
+    }
+
+    /// [`FmuState::deserialize`] for one FMI layer.
+    pub fn deserialize_as(bytes: &[u8], kind: Blob) -> Result<FmuState<M>, String> {
         let info = M::info();
         let mut r = Reader { bytes, pos: 0 };
         let magic = r.take(8)?;
-        if magic != MAGIC {
-            if let Some((_, version)) = OTHER_MAGICS.iter().find(|(m, _)| m[..] == *magic) {
+        if magic != kind.magic() {
+            if let Some(other) = Blob::ALL.iter().find(|b| b.magic()[..] == *magic) {
                 return Err(format!(
-                    "this is a serialized {version} FMU state; an FMI 2.0 FMU cannot restore it"
+                    "this is a serialized {} FMU state; an {} FMU cannot restore it",
+                    other.version_name(),
+                    kind.version_name()
                 ));
             }
-            return Err("not a serialized FMI 2.0 FMU state of this project (wrong magic)".into());
+            return Err(format!(
+                "not a serialized {} FMU state of this project (wrong magic)",
+                kind.version_name()
+            ));
         }
         let version = r.u32()?;
         if version != VERSION {
@@ -192,9 +252,11 @@ impl<M: FmuModel> FmuState<M> {
         if fnv1a_32(body) != sum {
             return Err("serialized FMU state is corrupted (checksum mismatch)".into());
         }
-        if r.take(info.guid.len())? != info.guid.as_bytes() {
+        let identity = kind.identity::<M>();
+        if r.take(identity.len())? != identity.as_bytes() {
             return Err(format!(
-                "serialized FMU state belongs to another model (GUID mismatch; this is {})",
+                "serialized FMU state belongs to another model ({} mismatch; this is {})",
+                kind.identity_name(),
                 info.identifier
             ));
         }

@@ -545,23 +545,10 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
                 let terminate = out_ref(terminateSimulation, "terminateSimulation")?;
                 *enter = fmi2False;
                 *terminate = fmi2False;
-                // A sampled model asks for Event Mode when its sample time has come.
-                inst.model()?;
-                let model = inst.model.as_ref().expect("built above");
-                if let Some(t) = model.next_event_time(&inst.disc) {
-                    if inst.time >= t {
-                        *enter = fmi2True;
-                    }
-                }
-                // A negative event indicator: the model warns, or the run ends here.
-                let checked = inst.check_indicators()?;
-                if checked.stop {
-                    *terminate = fmi2True;
-                }
-                if checked.logged {
-                    return Ok(fmi2Status::fmi2Warning);
-                }
-                OK
+                let (e, t, status) = inst.completed_integrator_step()?;
+                *enter = e as fmi2Boolean;
+                *terminate = t as fmi2Boolean;
+                Ok(status)
             },
         )
     }

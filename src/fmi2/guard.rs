@@ -34,6 +34,21 @@ pub unsafe fn with_instance<M: FmuModel>(
     allowed: Mask,
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi2Status {
+    unsafe { with_instance_in(c, function, allowed, ModelState::ERROR, body) }
+}
+
+/// [`with_instance`] with the state an error leads to: `Error` in FMI 2.0, `Terminated` in
+/// FMI 3.0 (whose FMU State Settable super state goes there on fmi3Error).
+///
+/// # Safety
+/// As [`with_instance`].
+pub unsafe fn with_instance_in<M: FmuModel>(
+    c: fmi2Component,
+    function: &'static str,
+    allowed: Mask,
+    error_state: ModelState,
+    body: impl FnOnce(&mut Instance<M>) -> FmiResult,
+) -> fmi2Status {
     if c.is_null() {
         return fmi2Status::fmi2Error;
     }
@@ -65,7 +80,7 @@ pub unsafe fn with_instance<M: FmuModel>(
             match problem.status {
                 fmi2Status::fmi2Fatal => inst.mode = ModelState::FATAL,
                 fmi2Status::fmi2Error if inst.mode != ModelState::FATAL => {
-                    inst.mode = ModelState::ERROR
+                    inst.mode = error_state
                 }
                 _ => {}
             }

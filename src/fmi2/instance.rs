@@ -99,13 +99,28 @@ impl From<ModelError> for Problem {
 
 pub type FmiResult = Result<fmi2Status, Problem>;
 
+/// The FMI 3.0 logger (`fmi3LogMessageCallback`: environment, status, category, message;
+/// not printf-like). The status is passed as its number, the same for fmi2 and fmi3.
+pub type Fmi3LogMessage = Option<
+    unsafe extern "C" fn(*mut libc::c_void, libc::c_int, *const libc::c_char, *const libc::c_char),
+>;
+
+/// Where messages go: the FMI 2.0 or the FMI 3.0 callback.
+#[derive(Clone, Copy)]
+enum Sink {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(Fmi3LogMessage),
+}
+
 /// The importer's logger.
 #[derive(Clone, Copy)]
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Sink,
     environment: fmi2ComponentEnvironment,
     /// Enabled categories, bit i = LOG_CATEGORIES[i].
     enabled: u32,
+    /// Categories that stay enabled whatever the importer asks.
+    always: u32,
 }
 
 /// Status categories are always reported; events only with debug logging on.
@@ -114,13 +129,30 @@ const ALWAYS: u32 = (1 << Category::Warning as u32)
     | (1 << Category::Error as u32)
     | (1 << Category::Fatal as u32);
 const ALL: u32 = (1 << LOG_CATEGORIES.len()) - 1;
+/// FMI 3.0: with logging off, only errors are reported (fmi3Instantiate*, `loggingOn`).
+const ALWAYS_FMI3: u32 = (1 << Category::Error as u32) | (1 << Category::Fatal as u32);
 
 impl Logger {
     pub fn new(functions: Option<&fmi2CallbackFunctions>, logging_on: bool) -> Logger {
         Logger {
-            callback: functions.and_then(|f| f.logger),
+            callback: Sink::Fmi2(functions.and_then(|f| f.logger)),
             environment: functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
             enabled: if logging_on { ALL } else { ALWAYS },
+            always: ALWAYS,
+        }
+    }
+
+    /// A logger for an FMI 3.0 instance (the callback and environment of fmi3Instantiate*).
+    pub fn fmi3(
+        callback: Fmi3LogMessage,
+        environment: *mut libc::c_void,
+        logging_on: bool,
+    ) -> Logger {
+        Logger {
+            callback: Sink::Fmi3(callback),
+            environment,
+            enabled: if logging_on { ALL } else { ALWAYS_FMI3 },
+            always: ALWAYS_FMI3,
         }
     }
 
@@ -129,21 +161,42 @@ impl Logger {
         if self.enabled & (1 << category as u32) == 0 {
             return;
         }
-        let Some(cb) = self.callback else { return };
         // Interior NULs would cut the message short; replace them.
-        let text = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
-        // SAFETY: the callback was given to us by the importer for exactly this use; all
-        // strings are valid NUL-terminated C strings that outlive the call.
-        unsafe {
-            cb(
-                self.environment,
-                name.as_ptr(),
-                status,
-                category.c_name().as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            )
-        };
+        let text = || CString::new(message.replace('\0', "\\0")).unwrap_or_default();
+        match self.callback {
+            Sink::Fmi2(Some(cb)) => {
+                let text = text();
+                // SAFETY: the callback was given to us by the importer for exactly this use;
+                // all strings are valid NUL-terminated C strings that outlive the call.
+                unsafe {
+                    cb(
+                        self.environment,
+                        name.as_ptr(),
+                        status,
+                        category.c_name().as_ptr(),
+                        c"%s".as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
+            }
+            Sink::Fmi3(Some(cb)) => {
+                // FMI 3.0 passes no instance name: it leads the message.
+                let text = CString::new(
+                    format!("{}: {message}", name.to_string_lossy()).replace('\0', "\\0"),
+                )
+                .unwrap_or_default();
+                // SAFETY: as above; the status is passed as the fmi3Status number.
+                unsafe {
+                    cb(
+                        self.environment,
+                        status as libc::c_int,
+                        category.c_name().as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
+            }
+            Sink::Fmi2(None) | Sink::Fmi3(None) => {}
+        }
     }
 
     /// Enable or disable categories; an empty list means all of them. Returns the unknown
@@ -162,7 +215,7 @@ impl Logger {
         if on {
             self.enabled |= bits;
         } else {
-            self.enabled = (self.enabled & !bits) | ALWAYS;
+            self.enabled = (self.enabled & !bits) | self.always;
         }
         Ok(())
     }
@@ -240,6 +293,8 @@ pub struct Instance<M: FmuModel> {
     pub z: Vec<f64>,
     /// Which indicators were already reported with a warning in this run.
     pub warned: Vec<bool>,
+    /// FMI 3.0 Co-Simulation: the importer accepts early returns from fmi3DoStep.
+    pub early_return_allowed: bool,
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -290,6 +345,7 @@ impl<M: FmuModel> Instance<M> {
             fmu_states: Vec::new(),
             z: vec![0.0; info.event_indicators.len()],
             warned: vec![false; info.event_indicators.len()],
+            early_return_allowed: false,
         })
     }
 
@@ -366,7 +422,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The current point (time, states, inputs, discrete states).
-    pub(super) fn at(&self) -> At<'_> {
+    pub(crate) fn at(&self) -> At<'_> {
         At {
             t: self.time,
             x: &self.x,

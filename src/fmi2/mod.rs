@@ -2,14 +2,14 @@
 //! the C types, the state machine, the guard at the C boundary, the instance and its
 //! operations, the embedded Co-Simulation solver, FMU-state blobs, the model description
 //! writer and [`fmi2_functions!`](crate::fmi2_functions), which defines one FMU's symbols.
-mod cosim;
+pub(crate) mod cosim;
 mod export;
-mod fmu_state;
+pub(crate) mod fmu_state;
 pub mod functions;
-mod guard;
+pub(crate) mod guard;
 pub mod guid;
-mod instance;
-mod ops;
+pub(crate) mod instance;
+pub(crate) mod ops;
 mod state;
 pub mod types;
 pub mod uri;

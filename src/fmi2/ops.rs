@@ -6,9 +6,9 @@ use super::state::*;
 use super::types::*;
 use crate::fmu::{Access, At, FmuModel, Variable};
 
-pub(super) const OK: FmiResult = Ok(fmi2Status::fmi2OK);
+pub(crate) const OK: FmiResult = Ok(fmi2Status::fmi2OK);
 
-pub(super) fn lookup<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Problem> {
+pub(crate) fn lookup<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Problem> {
     M::info().by_vr(vr).ok_or_else(|| {
         Problem::error(format!(
             "unknown value reference {vr} (this model has 0..{})",
@@ -364,6 +364,24 @@ impl<M: FmuModel> Instance<M> {
         OK
     }
 
+    /// After an accepted integrator step: (enter Event Mode, terminate the run, status). A
+    /// sampled model asks for Event Mode when its sample time has come; a negative event
+    /// indicator makes the model warn or end the run.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool, fmi2Status), Problem> {
+        self.model()?;
+        let model = self.model.as_ref().expect("built above");
+        let enter = model
+            .next_event_time(&self.disc)
+            .is_some_and(|t| self.time >= t);
+        let checked = self.check_indicators()?;
+        let status = if checked.logged {
+            fmi2Status::fmi2Warning
+        } else {
+            fmi2Status::fmi2OK
+        };
+        Ok((enter, checked.stop, status))
+    }
+
     /// Time events of a sampled model: run the discrete update when the time has come.
     pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> FmiResult {
         *info = fmi2EventInfo::default();
@@ -428,7 +446,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The directional derivative of `unknowns` along the seeds in `seed_x`, `seed_u`.
-    pub(super) fn directional(&mut self, unknowns: &[u32], dv_unknown: &mut [f64]) -> FmiResult {
+    pub(crate) fn directional(&mut self, unknowns: &[u32], dv_unknown: &mut [f64]) -> FmiResult {
         let mut needs_model = false;
         for &vr in unknowns {
             let v = lookup::<M>(vr)?;

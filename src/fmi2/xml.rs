@@ -10,7 +10,7 @@ use crate::fmu::{
 use crate::model::ModelError;
 use std::fmt::Write as _;
 
-fn xml_escape(s: &str) -> String {
+pub(crate) fn xml_escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for ch in s.chars() {
         match ch {

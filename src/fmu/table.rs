@@ -320,6 +320,8 @@ pub struct ModelInfo<M: FmuModel> {
     pub identifier: &'static str,
     /// GUID of the committed model description (compiled in by build/build.rs).
     pub guid: &'static str,
+    /// `instantiationToken` of the committed FMI 3.0 model description (build/build.rs).
+    pub token: &'static str,
     /// One sentence for the XML's `description`.
     pub description: &'static str,
     /// HTML paragraphs for the FMU's documentation (what it models and how to use it).
@@ -339,7 +341,37 @@ pub struct ModelInfo<M: FmuModel> {
     pub variables: &'static [Variable<M>],
     pub units: &'static [Unit],
     pub enumerations: &'static [Enumeration],
+    /// Table entries that FMI 3.0 shows as one array variable each (FMI 2.0 keeps them as
+    /// scalars); empty for a model without arrays.
+    pub arrays: &'static [ArrayGroup],
     pub experiment: DefaultExperiment,
+}
+
+/// Scalars of the table that form one array variable in FMI 3.0: element `k` (from 0) is the
+/// table entry `first + k * stride`. The array takes the name given here, the value
+/// reference of its first element, and the unit, causality and variability of its elements
+/// (which must agree); the scalars keep their FMI 2.0 names (`x_wp[1]`, ...).
+pub struct ArrayGroup {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub first: usize,
+    pub stride: usize,
+    pub len: usize,
+}
+
+impl ArrayGroup {
+    /// Table position (value reference) of element `k`.
+    pub fn element(&self, k: usize) -> u32 {
+        (self.first + k * self.stride) as u32
+    }
+
+    /// Whether table entry `vr` is one of the elements, and which.
+    pub fn index_of(&self, vr: u32) -> Option<usize> {
+        let vr = vr as usize;
+        (vr >= self.first && (vr - self.first) % self.stride == 0)
+            .then(|| (vr - self.first) / self.stride)
+            .filter(|&k| k < self.len)
+    }
 }
 
 impl<M: FmuModel> ModelInfo<M> {

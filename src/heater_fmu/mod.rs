@@ -371,6 +371,7 @@ include!(concat!(env!("OUT_DIR"), "/guid_SmaHeater.rs"));
 static INFO: ModelInfo<HeaterFmu> = ModelInfo {
     identifier: MODEL_IDENTIFIER,
     guid: GUID,
+    token: TOKEN,
     description: "Thermal plant of the SMA springs of the origami-wheel robot: Joule heating, \
                   convection and the thermomechanical heat of the Falk springs",
     documentation: "<p>One lumped temperature per wheel for the 8 SMA springs that close it \
@@ -391,6 +392,7 @@ static INFO: ModelInfo<HeaterFmu> = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     enumerations: ENUMERATIONS,
+    arrays: &[],
     experiment: DefaultExperiment {
         start_time: 0.0,
         stop_time: 60.0,

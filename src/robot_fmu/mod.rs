@@ -212,6 +212,7 @@ include!(concat!(env!("OUT_DIR"), "/guid_OrigamiRobot.rs"));
 static INFO: ModelInfo<RobotFmu> = ModelInfo {
     identifier: MODEL_IDENTIFIER,
     guid: GUID,
+    token: TOKEN,
     description: "Origami-wheel robot of Fonseca & Savi (2020): two deformable waterbomb wheels \
                   with SMA actuators on a rigid chassis",
     documentation: "<p>A two-wheeled robot whose wheels are rigid-foldable waterbomb origami \
@@ -250,6 +251,7 @@ static INFO: ModelInfo<RobotFmu> = ModelInfo {
     variables: VARIABLES,
     units: variables::UNITS,
     enumerations: variables::ENUMERATIONS,
+    arrays: &[],
     experiment: DefaultExperiment {
         start_time: 0.0,
         stop_time: 30.0,

@@ -183,6 +183,7 @@ include!(concat!(env!("OUT_DIR"), "/guid_Steering.rs"));
 static INFO: ModelInfo<SteeringFmu> = ModelInfo {
     identifier: MODEL_IDENTIFIER,
     guid: GUID,
+    token: TOKEN,
     description: "Path-following controller of the origami-wheel robot: steers by heating one \
                   wheel's SMA springs, sampled every T_s, never above T_max",
     documentation: "<p>A sampled controller (docs/STEERING.md): every <code>T_s</code> it \
@@ -206,6 +207,7 @@ static INFO: ModelInfo<SteeringFmu> = ModelInfo {
     variables: VARIABLES,
     units: variables::UNITS,
     enumerations: variables::ENUMERATIONS,
+    arrays: variables::ARRAYS,
     experiment: DefaultExperiment {
         start_time: 0.0,
         stop_time: 40.0,

@@ -1,6 +1,6 @@
 //! The one variable table of the steering controller FMU.
 use super::{disc, SteeringFmu};
-use crate::fmu::{unit, Access, Enumeration, Unit, Variable};
+use crate::fmu::{unit, Access, ArrayGroup, Enumeration, Unit, Variable};
 use crate::model::Real;
 use crate::steering::{SteeringParams, N_WP_MAX};
 
@@ -24,6 +24,28 @@ pub static UNITS: &[Unit] = &[
 ];
 
 pub static ENUMERATIONS: &[Enumeration] = &[];
+
+/// Value reference of `x_wp[1]`, the first waypoint entry (after the other variables).
+pub const FIRST_WAYPOINT: usize = 54;
+
+/// FMI 3.0 shows the waypoints as two arrays of fixed size [`N_WP_MAX`] (`n_wp` of them are
+/// used); FMI 2.0 as the scalars `x_wp[k]`, `y_wp[k]`, interleaved in the table.
+pub static ARRAYS: &[ArrayGroup] = &[
+    ArrayGroup {
+        name: "x_wp",
+        description: "x of the waypoints (of G, floor frame); the first n_wp are used",
+        first: FIRST_WAYPOINT,
+        stride: 2,
+        len: N_WP_MAX,
+    },
+    ArrayGroup {
+        name: "y_wp",
+        description: "y of the waypoints (of G, floor frame); the first n_wp are used",
+        first: FIRST_WAYPOINT + 1,
+        stride: 2,
+        len: N_WP_MAX,
+    },
+];
 
 const fn input(name: &'static str, i: usize, unit: &'static str, description: &'static str) -> V {
     V::new(name, unit, description, Access::Input(i))

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 pub mod alloc;
 pub mod log;
+pub mod log3;
 pub mod packed;
 pub mod plot;
 use origami_robot::model::{idx, Inputs, Robot, StateVec, NX};
