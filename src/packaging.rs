@@ -185,8 +185,12 @@ pub fn checked_model_description<M: FmuModel>() -> Result<String, String> {
 /// The generated FMI 3.0 model description, checked against the token compiled in.
 pub fn checked_model_description3<M: FmuModel>() -> Result<String, String> {
     let info = M::info();
-    let xml = crate::fmi3::xml::model_description_xml::<M>()
-        .map_err(|e| format!("cannot generate the FMI 3.0 XML of {}: {e}", info.identifier))?;
+    let xml = crate::fmi3::xml::model_description_xml::<M>().map_err(|e| {
+        format!(
+            "cannot generate the FMI 3.0 XML of {}: {e}",
+            info.identifier
+        )
+    })?;
     let token = crate::fmi2::guid::token_attribute(&xml).unwrap_or("");
     if token != info.token {
         return Err(format!(
@@ -243,11 +247,7 @@ pub fn build_fmu_for<M: FmuModel>(out_dir: &Path, fmi: Fmi) -> Result<PathBuf, S
         &tmp,
         &[
             ("modelDescription.xml", xml.as_bytes(), 0o644),
-            (
-                &format!("binaries/{}/{id}.so", fmi.platform()),
-                &so,
-                0o755,
-            ),
+            (&format!("binaries/{}/{id}.so", fmi.platform()), &so, 0o755),
             ("documentation/index.html", html.as_bytes(), 0o644),
         ],
     )

@@ -132,11 +132,41 @@ fn instantiation_refuses_wrong_token_name_and_unsupported_flags() {
     let name = CString::new("x").unwrap();
     let blank = CString::new("  ").unwrap();
     let cases: Vec<(&str, fmi3String, fmi3String, bool, &str)> = vec![
-        ("the FMI 2.0 GUID", name.as_ptr(), wrong.as_ptr(), false, "wrong instantiationToken"),
-        ("NULL token", name.as_ptr(), null(), false, "missing instantiationToken"),
-        ("blank name", blank.as_ptr(), token.as_ptr(), false, "missing instance name"),
-        ("NULL name", null(), token.as_ptr(), false, "missing instance name"),
-        ("eventModeUsed", name.as_ptr(), token.as_ptr(), true, "hasEventMode"),
+        (
+            "the FMI 2.0 GUID",
+            name.as_ptr(),
+            wrong.as_ptr(),
+            false,
+            "wrong instantiationToken",
+        ),
+        (
+            "NULL token",
+            name.as_ptr(),
+            null(),
+            false,
+            "missing instantiationToken",
+        ),
+        (
+            "blank name",
+            blank.as_ptr(),
+            token.as_ptr(),
+            false,
+            "missing instance name",
+        ),
+        (
+            "NULL name",
+            null(),
+            token.as_ptr(),
+            false,
+            "missing instance name",
+        ),
+        (
+            "eventModeUsed",
+            name.as_ptr(),
+            token.as_ptr(),
+            true,
+            "hasEventMode",
+        ),
     ];
     for (what, n, t, event_mode, expect) in cases {
         let log = Log3::default();
@@ -212,7 +242,10 @@ fn float64_int32_int64_round_trips_and_type_checks() {
     ];
     let vals = [301.25, 0.13, -0.0];
     unsafe {
-        assert_eq!(r3::fmi3SetFloat64(c, vrs.as_ptr(), 3, vals.as_ptr(), 3), fmi3OK);
+        assert_eq!(
+            r3::fmi3SetFloat64(c, vrs.as_ptr(), 3, vals.as_ptr(), 3),
+            fmi3OK
+        );
     }
     let back = get3(c, &vrs, 3);
     for (a, b) in back.iter().zip(vals) {
@@ -233,7 +266,10 @@ fn float64_int32_int64_round_trips_and_type_checks() {
         assert_eq!(r3::fmi3GetInt32(c, &dm, 1, w.as_mut_ptr(), 1), fmi3Error);
     }
     assert!(logged(&i.log, "enumerations are read and written as Int64"));
-    assert_eq!(unsafe { r3::mode_of(c) }, Some(origami_robot::fmi3::state::ModelState::TERMINATED));
+    assert_eq!(
+        unsafe { r3::mode_of(c) },
+        Some(origami_robot::fmi3::state::ModelState::TERMINATED)
+    );
 }
 
 #[test]
@@ -264,18 +300,26 @@ fn wrong_counts_nulls_and_nan_are_errors_that_terminate() {
         ),
         (
             "Float32",
-            |c| unsafe { r3::fmi3GetFloat32(c, &vr::<RobotFmu>("T_A"), 1, [0.0f32].as_mut_ptr(), 1) },
+            |c| unsafe {
+                r3::fmi3GetFloat32(c, &vr::<RobotFmu>("T_A"), 1, [0.0f32].as_mut_ptr(), 1)
+            },
             "not Float32",
         ),
         (
             "a calculated output in Instantiated",
-            |c| unsafe { r3::fmi3GetFloat64(c, &vr::<RobotFmu>("E_kin"), 1, [0.0].as_mut_ptr(), 1) },
+            |c| unsafe {
+                r3::fmi3GetFloat64(c, &vr::<RobotFmu>("E_kin"), 1, [0.0].as_mut_ptr(), 1)
+            },
             "cannot be read in state Instantiated",
         ),
-        ("DoStep before initialization", |c| unsafe {
-            let (mut a, mut b, mut d, mut t) = (0, 0, 0, 0.0);
-            r3::fmi3DoStep(c, 0.0, 0.1, 0, &mut a, &mut b, &mut d, &mut t)
-        }, "illegal call sequence"),
+        (
+            "DoStep before initialization",
+            |c| unsafe {
+                let (mut a, mut b, mut d, mut t) = (0, 0, 0, 0.0);
+                r3::fmi3DoStep(c, 0.0, 0.1, 0, &mut a, &mut b, &mut d, &mut t)
+            },
+            "illegal call sequence",
+        ),
         (
             "clocks",
             |c| unsafe { r3::fmi3GetShiftDecimal(c, null(), 0, null_mut()) },
@@ -301,7 +345,11 @@ fn wrong_counts_nulls_and_nan_are_errors_that_terminate() {
         assert!(logged(&i.log, expect), "{what}: {:?}", i.log.borrow());
         // fmi3Error: the instance is in Terminated, where values can still be read and
         // fmi3Reset starts again.
-        assert_eq!(unsafe { r3::mode_of(i.c) }, Some(ModelState::TERMINATED), "{what}");
+        assert_eq!(
+            unsafe { r3::mode_of(i.c) },
+            Some(ModelState::TERMINATED),
+            "{what}"
+        );
         assert_eq!(get3(i.c, &[vr_t], 1)[0], 288.0, "{what}");
         assert_eq!(unsafe { r3::fmi3Reset(i.c) }, fmi3OK);
         assert_eq!(unsafe { r3::mode_of(i.c) }, Some(ModelState::INSTANTIATED));
@@ -314,14 +362,20 @@ fn wrong_counts_nulls_and_nan_are_errors_that_terminate() {
 #[test]
 fn a_panic_is_fatal_and_leaves_only_free_instance() {
     let i = robot3(false);
-    assert_eq!(unsafe { r3::guarded_for_tests(i.c, || panic!("boom")) }, fmi3Fatal);
+    assert_eq!(
+        unsafe { r3::guarded_for_tests(i.c, || panic!("boom")) },
+        fmi3Fatal
+    );
     assert!(logged(&i.log, "internal error (panic): boom"));
     assert_eq!(unsafe { r3::fmi3Reset(i.c) }, fmi3Error);
 }
 
 fn init(c: fmi3Instance, stop: f64) {
     unsafe {
-        assert_eq!(r3::fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 1, stop), fmi3OK);
+        assert_eq!(
+            r3::fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 1, stop),
+            fmi3OK
+        );
         assert_eq!(r3::fmi3ExitInitializationMode(c), fmi3OK);
     }
 }
@@ -340,11 +394,20 @@ fn time_and_event_indicator_variables() {
     assert_eq!(get3(i.c, &[tv], 1), vec![0.25]);
     let z_vars = get3(i.c, &zv, 2);
     let mut z = [0.0; 2];
-    assert_eq!(unsafe { r3::fmi3GetEventIndicators(i.c, z.as_mut_ptr(), 2) }, fmi3OK);
+    assert_eq!(
+        unsafe { r3::fmi3GetEventIndicators(i.c, z.as_mut_ptr(), 2) },
+        fmi3OK
+    );
     assert_eq!(z_vars, z.to_vec());
-    assert!(z[0] > 0.0 && z[1] > 0.0, "the robot stands on the floor: {z:?}");
+    assert!(
+        z[0] > 0.0 && z[1] > 0.0,
+        "the robot stands on the floor: {z:?}"
+    );
     // time cannot be set.
-    assert_eq!(unsafe { r3::fmi3SetFloat64(i.c, &tv, 1, &1.0, 1) }, fmi3Error);
+    assert_eq!(
+        unsafe { r3::fmi3SetFloat64(i.c, &tv, 1, &1.0, 1) },
+        fmi3Error
+    );
     assert!(logged(&i.log, "time (value reference"));
 }
 
@@ -361,7 +424,10 @@ fn waypoint_arrays_are_the_fmi2_scalars() {
     let mut vals = xs.clone();
     vals.extend(&ys);
     unsafe {
-        assert_eq!(s3::fmi3SetFloat64(c, both.as_ptr(), 2, vals.as_ptr(), 2 * N_WP_MAX), fmi3OK);
+        assert_eq!(
+            s3::fmi3SetFloat64(c, both.as_ptr(), 2, vals.as_ptr(), 2 * N_WP_MAX),
+            fmi3OK
+        );
         let mut back = vec![0.0; 2 * N_WP_MAX];
         assert_eq!(
             s3::fmi3GetFloat64(c, both.as_ptr(), 2, back.as_mut_ptr(), 2 * N_WP_MAX),
@@ -394,16 +460,32 @@ fn waypoint_arrays_are_the_fmi2_scalars() {
         let n_wp = vr::<SteeringFmu>("n_wp");
         s2::fmi2SetInteger(c2, &n_wp, 1, &7);
     }
-    let p3 = blob3::<SteeringFmu>(c, s3::fmi3GetFMUState, s3::fmi3SerializedFMUStateSize, s3::fmi3SerializeFMUState);
-    let p2 = blob2::<SteeringFmu>(c2, s2::fmi2GetFMUstate, s2::fmi2SerializedFMUstateSize, s2::fmi2SerializeFMUstate);
+    let p3 = blob3::<SteeringFmu>(
+        c,
+        s3::fmi3GetFMUState,
+        s3::fmi3SerializedFMUStateSize,
+        s3::fmi3SerializeFMUState,
+    );
+    let p2 = blob2::<SteeringFmu>(
+        c2,
+        s2::fmi2GetFMUstate,
+        s2::fmi2SerializedFMUstateSize,
+        s2::fmi2SerializeFMUstate,
+    );
     // Same parameters at the end of both blobs (the last 8 * n_real + 4 bytes, checksum aside).
     let n_params = 8 * 32 * 2;
-    assert_eq!(&p3[p3.len() - 4 - n_params..p3.len() - 4], &p2[p2.len() - 4 - n_params..p2.len() - 4]);
+    assert_eq!(
+        &p3[p3.len() - 4 - n_params..p3.len() - 4],
+        &p2[p2.len() - 4 - n_params..p2.len() - 4]
+    );
     unsafe { s2::fmi2FreeInstance(c2) };
     // An element's value reference is not an FMI 3.0 variable.
     let second = x_wp + 2;
     let mut v = 0.0;
-    assert_eq!(unsafe { s3::fmi3GetFloat64(c, &second, 1, &mut v, 1) }, fmi3Error);
+    assert_eq!(
+        unsafe { s3::fmi3GetFloat64(c, &second, 1, &mut v, 1) },
+        fmi3Error
+    );
     assert!(logged(&i.log, "element 2 of the array x_wp"));
 }
 
@@ -426,7 +508,8 @@ fn blob3<M>(c: fmi3Instance, get: GetState3, size: Size3, ser: Ser3) -> Vec<u8> 
 use origami_robot::fmi2::types::{fmi2Component, fmi2FMUstate, fmi2Status};
 type GetState2 = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
 type Size2 = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
-type Ser2 = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut libc::c_char, usize) -> fmi2Status;
+type Ser2 =
+    unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut libc::c_char, usize) -> fmi2Status;
 
 fn blob2<M>(c: fmi2Component, get: GetState2, size: Size2, ser: Ser2) -> Vec<u8> {
     unsafe {
@@ -435,7 +518,10 @@ fn blob2<M>(c: fmi2Component, get: GetState2, size: Size2, ser: Ser2) -> Vec<u8>
         let mut n = 0;
         assert_eq!(size(c, s, &mut n), fmi2Status::fmi2OK);
         let mut b = vec![0u8; n];
-        assert_eq!(ser(c, s, b.as_mut_ptr() as *mut libc::c_char, n), fmi2Status::fmi2OK);
+        assert_eq!(
+            ser(c, s, b.as_mut_ptr() as *mut libc::c_char, n),
+            fmi2Status::fmi2OK
+        );
         b
     }
 }
@@ -454,12 +540,19 @@ fn drive3(c: fmi3Instance, from: f64, n: usize, h: f64) -> f64 {
     t
 }
 
-fn robot2(cs: bool) -> (fmi2Component, Box<Log>, Box<origami_robot::fmi2::types::fmi2CallbackFunctions>) {
+fn robot2(
+    cs: bool,
+) -> (
+    fmi2Component,
+    Box<Log>,
+    Box<origami_robot::fmi2::types::fmi2CallbackFunctions>,
+) {
     let log = Box::new(Log::default());
     let f = Box::new(callbacks(&log));
     let name = CString::new("r2").unwrap();
     let guid = CString::new(RobotFmu::info().guid).unwrap();
-    let c = unsafe { r2::fmi2Instantiate(name.as_ptr(), cs as i32, guid.as_ptr(), null(), &*f, 0, 0) };
+    let c =
+        unsafe { r2::fmi2Instantiate(name.as_ptr(), cs as i32, guid.as_ptr(), null(), &*f, 0, 0) };
     assert!(!c.is_null());
     (c, log, f)
 }
@@ -472,15 +565,26 @@ fn fmu_state_blobs_round_trip_and_are_refused_across_versions() {
     init(c, 10.0);
     unsafe { r3::fmi3SetFloat64(c, torque.as_ptr(), 2, [0.02, 0.01].as_ptr(), 2) };
     let t = drive3(c, 0.0, 10, 0.01);
-    let blob = blob3::<RobotFmu>(c, r3::fmi3GetFMUState, r3::fmi3SerializedFMUStateSize, r3::fmi3SerializeFMUState);
+    let blob = blob3::<RobotFmu>(
+        c,
+        r3::fmi3GetFMUState,
+        r3::fmi3SerializedFMUStateSize,
+        r3::fmi3SerializeFMUState,
+    );
     assert_eq!(&blob[..8], b"RSFMI3ST");
-    let outs: Vec<u32> = ["x", "y", "Phi", "R_A", "v"].iter().map(|n| vr::<RobotFmu>(n)).collect();
+    let outs: Vec<u32> = ["x", "y", "Phi", "R_A", "v"]
+        .iter()
+        .map(|n| vr::<RobotFmu>(n))
+        .collect();
     drive3(c, t, 10, 0.01);
     let after = get3(c, &outs, outs.len());
     // Back through the deserialized blob: the same 10 steps give the same bits.
     unsafe {
         let mut s = null_mut();
-        assert_eq!(r3::fmi3DeserializeFMUState(c, blob.as_ptr(), blob.len(), &mut s), fmi3OK);
+        assert_eq!(
+            r3::fmi3DeserializeFMUState(c, blob.as_ptr(), blob.len(), &mut s),
+            fmi3OK
+        );
         assert_eq!(r3::fmi3SetFMUState(c, s), fmi3OK);
         assert_eq!(r3::fmi3FreeFMUState(c, &mut s), fmi3OK);
         assert!(s.is_null());
@@ -496,19 +600,32 @@ fn fmu_state_blobs_round_trip_and_are_refused_across_versions() {
     let mid = bad.len() / 2;
     bad[mid] ^= 0x40;
     let mut s = null_mut();
-    assert_eq!(unsafe { r3::fmi3DeserializeFMUState(c, bad.as_ptr(), bad.len(), &mut s) }, fmi3Error);
+    assert_eq!(
+        unsafe { r3::fmi3DeserializeFMUState(c, bad.as_ptr(), bad.len(), &mut s) },
+        fmi3Error
+    );
     assert!(logged(&i.log, "checksum mismatch"));
     // The FMI 2.0 FMU refuses the FMI 3.0 blob, and the other way round, naming the version.
     let (c2, log2, _f) = robot2(true);
     let mut s2 = null_mut();
     let st = unsafe {
-        r2::fmi2DeSerializeFMUstate(c2, blob.as_ptr() as *const libc::c_char, blob.len(), &mut s2)
+        r2::fmi2DeSerializeFMUstate(
+            c2,
+            blob.as_ptr() as *const libc::c_char,
+            blob.len(),
+            &mut s2,
+        )
     };
     assert_eq!(st, fmi2Status::fmi2Error);
     assert!(log2.borrow().iter().any(|r| r
         .message
         .contains("this is a serialized FMI 3.0 FMU state; an FMI 2.0 FMU cannot restore it")));
-    let blob_2 = blob2::<RobotFmu>(c2, r2::fmi2GetFMUstate, r2::fmi2SerializedFMUstateSize, r2::fmi2SerializeFMUstate);
+    let blob_2 = blob2::<RobotFmu>(
+        c2,
+        r2::fmi2GetFMUstate,
+        r2::fmi2SerializedFMUstateSize,
+        r2::fmi2SerializeFMUstate,
+    );
     assert_eq!(&blob_2[..8], b"RSFMI2ST");
     let j = robot3(true);
     let mut s = null_mut();
@@ -516,7 +633,10 @@ fn fmu_state_blobs_round_trip_and_are_refused_across_versions() {
         unsafe { r3::fmi3DeserializeFMUState(j.c, blob_2.as_ptr(), blob_2.len(), &mut s) },
         fmi3Error
     );
-    assert!(logged(&j.log, "this is a serialized FMI 2.0 FMU state; an FMI 3.0 FMU cannot restore it"));
+    assert!(logged(
+        &j.log,
+        "this is a serialized FMI 2.0 FMU state; an FMI 3.0 FMU cannot restore it"
+    ));
     unsafe { r2::fmi2FreeInstance(c2) };
 }
 
@@ -537,7 +657,11 @@ fn adjoint_is_the_transposed_directional_derivative() {
         .collect();
     let unknowns: Vec<u32> = (0..info.nx)
         .map(|k| info.derivative_vr(k))
-        .chain(["v", "E_kin", "omega_A", "theta"].iter().map(|n| vr::<RobotFmu>(n)))
+        .chain(
+            ["v", "E_kin", "omega_A", "theta"]
+                .iter()
+                .map(|n| vr::<RobotFmu>(n)),
+        )
         .collect();
     let (nk, nu) = (knowns.len(), unknowns.len());
     // Column k: directional with unit seed on known k; row j: adjoint with unit seed on j.
@@ -548,7 +672,15 @@ fn adjoint_is_the_transposed_directional_derivative() {
         let mut col = vec![0.0; nu];
         let s = unsafe {
             r3::fmi3GetDirectionalDerivative(
-                c, unknowns.as_ptr(), nu, knowns.as_ptr(), nk, seed.as_ptr(), nk, col.as_mut_ptr(), nu,
+                c,
+                unknowns.as_ptr(),
+                nu,
+                knowns.as_ptr(),
+                nk,
+                seed.as_ptr(),
+                nk,
+                col.as_mut_ptr(),
+                nu,
             )
         };
         assert_eq!(s, fmi3OK);
@@ -563,16 +695,32 @@ fn adjoint_is_the_transposed_directional_derivative() {
         let mut row = vec![0.0; nk];
         let s = unsafe {
             r3::fmi3GetAdjointDerivative(
-                c, unknowns.as_ptr(), nu, knowns.as_ptr(), nk, seed.as_ptr(), nu, row.as_mut_ptr(), nk,
+                c,
+                unknowns.as_ptr(),
+                nu,
+                knowns.as_ptr(),
+                nk,
+                seed.as_ptr(),
+                nu,
+                row.as_mut_ptr(),
+                nk,
             )
         };
         assert_eq!(s, fmi3OK);
         for k in 0..nk {
-            assert_eq!(row[k].to_bits(), by_col[j][k].to_bits(), "J[{j}][{k}]");
+            // Equal as numbers (an exact zero may come back as -0.0 from one and 0.0 from the
+            // other: 1 * (-0.0) + 0 * ... = +0.0).
+            assert_eq!(row[k], by_col[j][k], "J[{j}][{k}]");
+            if row[k] != 0.0 {
+                assert_eq!(row[k].to_bits(), by_col[j][k].to_bits(), "J[{j}][{k}]");
+            }
             nonzero += (row[k] != 0.0) as usize;
         }
     }
-    assert!(nonzero > 20, "a Jacobian with {nonzero} nonzero entries is suspicious");
+    assert!(
+        nonzero > 20,
+        "a Jacobian with {nonzero} nonzero entries is suspicious"
+    );
     // Random directions: v . (J w) = (J^T v) . w to rounding.
     let mut rng = common::Rng(12);
     for _ in 0..5 {
@@ -582,10 +730,26 @@ fn adjoint_is_the_transposed_directional_derivative() {
         let mut jtv = vec![0.0; nk];
         unsafe {
             r3::fmi3GetDirectionalDerivative(
-                c, unknowns.as_ptr(), nu, knowns.as_ptr(), nk, w.as_ptr(), nk, jw.as_mut_ptr(), nu,
+                c,
+                unknowns.as_ptr(),
+                nu,
+                knowns.as_ptr(),
+                nk,
+                w.as_ptr(),
+                nk,
+                jw.as_mut_ptr(),
+                nu,
             );
             r3::fmi3GetAdjointDerivative(
-                c, unknowns.as_ptr(), nu, knowns.as_ptr(), nk, v.as_ptr(), nu, jtv.as_mut_ptr(), nk,
+                c,
+                unknowns.as_ptr(),
+                nu,
+                knowns.as_ptr(),
+                nk,
+                v.as_ptr(),
+                nu,
+                jtv.as_mut_ptr(),
+                nk,
             );
         }
         let a: f64 = v.iter().zip(&jw).map(|(x, y)| x * y).sum();
@@ -608,7 +772,15 @@ fn adjoint_is_the_transposed_directional_derivative() {
         r2::fmi2SetReal(c2, &vr::<RobotFmu>("tau_A"), 1, &0.03);
         for k in 0..nk {
             let mut col = vec![0.0; nu];
-            r2::fmi2GetDirectionalDerivative(c2, unknowns.as_ptr(), nu, &knowns[k], 1, &1.0, col.as_mut_ptr());
+            r2::fmi2GetDirectionalDerivative(
+                c2,
+                unknowns.as_ptr(),
+                nu,
+                &knowns[k],
+                1,
+                &1.0,
+                col.as_mut_ptr(),
+            );
             for j in 0..nu {
                 assert_eq!(col[j].to_bits(), by_col[j][k].to_bits());
             }
@@ -617,7 +789,17 @@ fn adjoint_is_the_transposed_directional_derivative() {
     }
     // Wrong seed length: refused.
     let s = unsafe {
-        r3::fmi3GetAdjointDerivative(c, unknowns.as_ptr(), nu, knowns.as_ptr(), nk, [1.0].as_ptr(), 1, [0.0; 64].as_mut_ptr(), nk)
+        r3::fmi3GetAdjointDerivative(
+            c,
+            unknowns.as_ptr(),
+            nu,
+            knowns.as_ptr(),
+            nk,
+            [1.0].as_ptr(),
+            1,
+            [0.0; 64].as_mut_ptr(),
+            nk,
+        )
     };
     assert_eq!(s, fmi3Error);
     assert!(logged(&i.log, "nSeed = 1"));
@@ -632,14 +814,19 @@ fn model_exchange_equals_fmi2_bit_for_bit() {
     let c = i.c;
     init(c, 1.0);
     let (c2, _l, _f) = robot2(false);
-    let outs: Vec<u32> = ["x", "Phi", "R_A", "E_total"].iter().map(|n| vr::<RobotFmu>(n)).collect();
+    let outs: Vec<u32> = ["x", "Phi", "R_A", "E_total"]
+        .iter()
+        .map(|n| vr::<RobotFmu>(n))
+        .collect();
     unsafe {
         r2::fmi2SetupExperiment(c2, 0, 0.0, 0.0, 1, 1.0);
         r2::fmi2EnterInitializationMode(c2);
         r2::fmi2ExitInitializationMode(c2);
         let (mut need, mut term, mut nom, mut val, mut def, mut next) = (0, 0, 0, 0, 0, 0.0);
         assert_eq!(
-            r3::fmi3UpdateDiscreteStates(c, &mut need, &mut term, &mut nom, &mut val, &mut def, &mut next),
+            r3::fmi3UpdateDiscreteStates(
+                c, &mut need, &mut term, &mut nom, &mut val, &mut def, &mut next
+            ),
             fmi3OK
         );
         assert_eq!((need, term, def), (0, 0, 0));
@@ -656,7 +843,10 @@ fn model_exchange_equals_fmi2_bit_for_bit() {
         let h = 1e-4;
         for k in 1..=2000 {
             let t = k as f64 * h;
-            assert_eq!(r3::fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), nx), fmi3OK);
+            assert_eq!(
+                r3::fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), nx),
+                fmi3OK
+            );
             r2::fmi2GetDerivatives(c2, dx2.as_mut_ptr(), nx);
             for j in 0..nx {
                 x[j] += h * dx[j];
@@ -667,16 +857,25 @@ fn model_exchange_equals_fmi2_bit_for_bit() {
             assert_eq!(r3::fmi3SetContinuousStates(c, x.as_ptr(), nx), fmi3OK);
             r2::fmi2SetContinuousStates(c2, x2.as_ptr(), nx);
             let (mut enter, mut stop) = (9, 9);
-            assert_eq!(r3::fmi3CompletedIntegratorStep(c, 1, &mut enter, &mut stop), fmi3OK);
+            assert_eq!(
+                r3::fmi3CompletedIntegratorStep(c, 1, &mut enter, &mut stop),
+                fmi3OK
+            );
             assert_eq!((enter, stop), (0, 0));
         }
         let a = get3(c, &outs, outs.len());
         let mut b = vec![0.0; outs.len()];
         r2::fmi2GetReal(c2, outs.as_ptr(), outs.len(), b.as_mut_ptr());
-        assert_eq!(a.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), b.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        assert_eq!(
+            a.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            b.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
         assert!(a[0] != 0.0, "the robot moved: {a:?}");
         let mut nominals = vec![0.0; nx];
-        assert_eq!(r3::fmi3GetNominalsOfContinuousStates(c, nominals.as_mut_ptr(), nx), fmi3OK);
+        assert_eq!(
+            r3::fmi3GetNominalsOfContinuousStates(c, nominals.as_mut_ptr(), nx),
+            fmi3OK
+        );
         assert!(nominals.iter().all(|v| *v > 0.0));
         assert_eq!(r3::fmi3EnterEventMode(c), fmi3OK);
         assert_eq!(r3::fmi3Terminate(c), fmi3OK);
@@ -726,7 +925,10 @@ fn co_simulation_equals_fmi2_bit_for_bit() {
     let mut d3 = [0.0; 7];
     let mut d2 = [0.0; 7];
     unsafe {
-        assert_eq!(r3::fmi3GetOutputDerivatives(c, outs.as_ptr(), 7, order.as_ptr(), d3.as_mut_ptr(), 7), fmi3OK);
+        assert_eq!(
+            r3::fmi3GetOutputDerivatives(c, outs.as_ptr(), 7, order.as_ptr(), d3.as_mut_ptr(), 7),
+            fmi3OK
+        );
         r2::fmi2GetRealOutputDerivatives(c2, outs.as_ptr(), 7, order.as_ptr(), d2.as_mut_ptr());
         r2::fmi2FreeInstance(c2);
     }
@@ -751,7 +953,10 @@ fn sampled_controller_and_heater_co_simulation_equal_fmi2() {
         .collect();
     let phi = vr::<SteeringFmu>("Phi");
     unsafe {
-        assert_eq!(s3::fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 1, 20.0), fmi3OK);
+        assert_eq!(
+            s3::fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 1, 20.0),
+            fmi3OK
+        );
         assert_eq!(s3::fmi3ExitInitializationMode(c), fmi3OK);
         s2::fmi2SetupExperiment(c2, 0, 0.0, 0.0, 1, 20.0);
         s2::fmi2EnterInitializationMode(c2);
@@ -764,8 +969,12 @@ fn sampled_controller_and_heater_co_simulation_equal_fmi2() {
             s3::fmi3SetFloat64(c, &phi, 1, &p, 1);
             s2::fmi2SetReal(c2, &phi, 1, &p);
             let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
-            assert_eq!(s3::fmi3DoStep(c, t, 0.05, 0, &mut e, &mut term, &mut early, &mut last), fmi3OK);
-            s2::fmi2DoStep(c2, t, 0.05, 0);
+            let st3 = s3::fmi3DoStep(c, t, 0.05, 0, &mut e, &mut term, &mut early, &mut last);
+            let st2 = s2::fmi2DoStep(c2, t, 0.05, 0);
+            // The controller's reports (a waypoint given up, ...) are warnings in both.
+            assert_eq!(st3 as i32, st2 as i32, "t = {t}: {:?}", s3i.log.borrow());
+            assert!(st3 <= fmi3Warning);
+            assert_eq!((e, term, early), (0, 0, 0));
             t = last;
             let mut a = vec![0.0; outs.len()];
             let mut b = vec![0.0; outs.len()];
@@ -786,13 +995,29 @@ fn sampled_controller_and_heater_co_simulation_equal_fmi2() {
     let token = CString::new(HeaterFmu::info().token).unwrap();
     let name = CString::new("h3").unwrap();
     let c = unsafe {
-        h3::fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), null(), 0, 0, 0, 0, null(), 0, env, cb, None)
+        h3::fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            null(),
+            0,
+            0,
+            0,
+            0,
+            null(),
+            0,
+            env,
+            cb,
+            None,
+        )
     };
     let f = Box::new(callbacks(&log));
     let guid = CString::new(HeaterFmu::info().guid).unwrap();
     let c2 = unsafe { h2::fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &*f, 0, 0) };
     let i_a = vr::<HeaterFmu>("I_A");
-    let outs: Vec<u32> = ["T_A", "T_B", "P_el"].iter().map(|n| vr::<HeaterFmu>(n)).collect();
+    let outs: Vec<u32> = ["T_A", "T_B", "P_el"]
+        .iter()
+        .map(|n| vr::<HeaterFmu>(n))
+        .collect();
     unsafe {
         h3::fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0);
         h3::fmi3ExitInitializationMode(c);
@@ -804,8 +1029,10 @@ fn sampled_controller_and_heater_co_simulation_equal_fmi2() {
         let mut t = 0.0;
         for _ in 0..50 {
             let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
-            assert_eq!(h3::fmi3DoStep(c, t, 0.1, 0, &mut e, &mut term, &mut early, &mut last), fmi3OK);
-            h2::fmi2DoStep(c2, t, 0.1, 0);
+            let s3 = h3::fmi3DoStep(c, t, 0.1, 0, &mut e, &mut term, &mut early, &mut last);
+            let s2 = h2::fmi2DoStep(c2, t, 0.1, 0);
+            assert_eq!(s3 as i32, s2 as i32, "{:?}", log3.borrow());
+            assert!(s3 <= fmi3Warning);
             t = last;
         }
         let mut a = vec![0.0; 3];
@@ -830,20 +1057,39 @@ fn a_model_stop_is_terminate_simulation_not_discard() {
         let name = CString::new("r3").unwrap();
         let token = CString::new(RobotFmu::info().token).unwrap();
         let c = unsafe {
-            r3::fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), null(), 0, 0, 0, early_allowed, null(), 0, env, cb, None)
+            r3::fmi3InstantiateCoSimulation(
+                name.as_ptr(),
+                token.as_ptr(),
+                null(),
+                0,
+                0,
+                0,
+                early_allowed,
+                null(),
+                0,
+                env,
+                cb,
+                None,
+            )
         };
         unsafe {
             // lift_off = stop (3).
             assert_eq!(r3::fmi3SetInt64(c, &lift, 1, &3, 1), fmi3OK);
             init(c, 10.0);
-            assert_eq!(r3::fmi3SetFloat64(c, &vr::<RobotFmu>("F_A"), 1, &-1e3, 1), fmi3OK);
+            assert_eq!(
+                r3::fmi3SetFloat64(c, &vr::<RobotFmu>("F_A"), 1, &-1e3, 1),
+                fmi3OK
+            );
             let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
             let s = r3::fmi3DoStep(c, 0.0, 0.1, 0, &mut e, &mut term, &mut early, &mut last);
             assert_eq!(s, fmi3Warning, "{:?}", log.borrow());
             assert_eq!(term, 1);
             assert_eq!(early, early_allowed);
             assert!(last >= 0.0 && last < 0.1, "{last}");
-            assert_eq!(get3(c, &[origami_robot::fmi3::view::time_vr::<RobotFmu>()], 1), vec![last]);
+            assert_eq!(
+                get3(c, &[origami_robot::fmi3::view::time_vr::<RobotFmu>()], 1),
+                vec![last]
+            );
             // No further step; Terminate is allowed.
             let s = r3::fmi3DoStep(c, last, 0.1, 0, &mut e, &mut term, &mut early, &mut last);
             assert_eq!(s, fmi3Error);

@@ -92,14 +92,22 @@ type Call = fn(fmi3Instance) -> fmi3Status;
 
 fn calls() -> Vec<(&'static str, Mask, Call)> {
     vec![
-        ("fmi3EnterInitializationMode", ALLOWED_ENTER_INITIALIZATION_MODE, |c| unsafe {
-            fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0)
+        (
+            "fmi3EnterInitializationMode",
+            ALLOWED_ENTER_INITIALIZATION_MODE,
+            |c| unsafe { fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0) },
+        ),
+        (
+            "fmi3ExitInitializationMode",
+            ALLOWED_EXIT_INITIALIZATION_MODE,
+            |c| unsafe { fmi3ExitInitializationMode(c) },
+        ),
+        ("fmi3EnterEventMode", ALLOWED_ENTER_EVENT_MODE, |c| unsafe {
+            fmi3EnterEventMode(c)
         }),
-        ("fmi3ExitInitializationMode", ALLOWED_EXIT_INITIALIZATION_MODE, |c| unsafe {
-            fmi3ExitInitializationMode(c)
+        ("fmi3Terminate", ALLOWED_TERMINATE, |c| unsafe {
+            fmi3Terminate(c)
         }),
-        ("fmi3EnterEventMode", ALLOWED_ENTER_EVENT_MODE, |c| unsafe { fmi3EnterEventMode(c) }),
-        ("fmi3Terminate", ALLOWED_TERMINATE, |c| unsafe { fmi3Terminate(c) }),
         ("fmi3Reset", ALLOWED_RESET, |c| unsafe { fmi3Reset(c) }),
         ("fmi3GetFloat64", ALLOWED_GET, |c| unsafe {
             fmi3GetFloat64(c, null(), 0, null_mut(), 0)
@@ -107,7 +115,9 @@ fn calls() -> Vec<(&'static str, Mask, Call)> {
         ("fmi3SetFloat64", ALLOWED_SET_FLOAT, |c| unsafe {
             fmi3SetFloat64(c, null(), 0, null(), 0)
         }),
-        ("fmi3SetInt32", ALLOWED_SET_OTHER, |c| unsafe { fmi3SetInt32(c, null(), 0, null(), 0) }),
+        ("fmi3SetInt32", ALLOWED_SET_OTHER, |c| unsafe {
+            fmi3SetInt32(c, null(), 0, null(), 0)
+        }),
         ("fmi3SetBoolean", ALLOWED_SET_OTHER, |c| unsafe {
             fmi3SetBoolean(c, null(), 0, null(), 0)
         }),
@@ -115,45 +125,85 @@ fn calls() -> Vec<(&'static str, Mask, Call)> {
             let mut s = null_mut();
             fmi3GetFMUState(c, &mut s)
         }),
-        ("fmi3GetDirectionalDerivative", ALLOWED_DERIVATIVES, |c| unsafe {
-            fmi3GetDirectionalDerivative(c, null(), 0, null(), 0, null(), 0, null_mut(), 0)
+        (
+            "fmi3GetDirectionalDerivative",
+            ALLOWED_DERIVATIVES,
+            |c| unsafe {
+                fmi3GetDirectionalDerivative(c, null(), 0, null(), 0, null(), 0, null_mut(), 0)
+            },
+        ),
+        (
+            "fmi3GetAdjointDerivative",
+            ALLOWED_DERIVATIVES,
+            |c| unsafe {
+                fmi3GetAdjointDerivative(c, null(), 0, null(), 0, null(), 0, null_mut(), 0)
+            },
+        ),
+        (
+            "fmi3UpdateDiscreteStates",
+            ALLOWED_UPDATE_DISCRETE_STATES,
+            |c| unsafe {
+                let (mut a, mut b, mut d, mut e, mut f, mut t) = (0, 0, 0, 0, 0, 0.0);
+                fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut f, &mut t)
+            },
+        ),
+        (
+            "fmi3EnterContinuousTimeMode",
+            ALLOWED_ENTER_CONTINUOUS_TIME_MODE,
+            |c| unsafe { fmi3EnterContinuousTimeMode(c) },
+        ),
+        (
+            "fmi3CompletedIntegratorStep",
+            ALLOWED_COMPLETED_INTEGRATOR_STEP,
+            |c| unsafe {
+                let (mut a, mut b) = (0, 0);
+                fmi3CompletedIntegratorStep(c, 1, &mut a, &mut b)
+            },
+        ),
+        ("fmi3SetTime", ALLOWED_SET_TIME, |c| unsafe {
+            fmi3SetTime(c, 0.0)
         }),
-        ("fmi3GetAdjointDerivative", ALLOWED_DERIVATIVES, |c| unsafe {
-            fmi3GetAdjointDerivative(c, null(), 0, null(), 0, null(), 0, null_mut(), 0)
+        (
+            "fmi3SetContinuousStates",
+            ALLOWED_SET_CONTINUOUS_STATES,
+            |c| unsafe {
+                let mut x = [0.0; NX];
+                fmi3GetContinuousStates(c, x.as_mut_ptr(), NX);
+                fmi3SetContinuousStates(c, x.as_ptr(), NX)
+            },
+        ),
+        (
+            "fmi3GetContinuousStateDerivatives",
+            ALLOWED_GET_CONTINUOUS,
+            |c| unsafe {
+                let mut dx = [0.0; NX];
+                fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), NX)
+            },
+        ),
+        (
+            "fmi3GetNominalsOfContinuousStates",
+            ALLOWED_GET_CONTINUOUS,
+            |c| unsafe {
+                let mut x = [0.0; NX];
+                fmi3GetNominalsOfContinuousStates(c, x.as_mut_ptr(), NX)
+            },
+        ),
+        (
+            "fmi3GetEventIndicators",
+            ALLOWED_GET_CONTINUOUS,
+            |c| unsafe {
+                let mut z = [0.0; 2];
+                fmi3GetEventIndicators(c, z.as_mut_ptr(), 2)
+            },
+        ),
+        ("fmi3EnterStepMode", ALLOWED_ENTER_STEP_MODE, |c| unsafe {
+            fmi3EnterStepMode(c)
         }),
-        ("fmi3UpdateDiscreteStates", ALLOWED_UPDATE_DISCRETE_STATES, |c| unsafe {
-            let (mut a, mut b, mut d, mut e, mut f, mut t) = (0, 0, 0, 0, 0, 0.0);
-            fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut f, &mut t)
-        }),
-        ("fmi3EnterContinuousTimeMode", ALLOWED_ENTER_CONTINUOUS_TIME_MODE, |c| unsafe {
-            fmi3EnterContinuousTimeMode(c)
-        }),
-        ("fmi3CompletedIntegratorStep", ALLOWED_COMPLETED_INTEGRATOR_STEP, |c| unsafe {
-            let (mut a, mut b) = (0, 0);
-            fmi3CompletedIntegratorStep(c, 1, &mut a, &mut b)
-        }),
-        ("fmi3SetTime", ALLOWED_SET_TIME, |c| unsafe { fmi3SetTime(c, 0.0) }),
-        ("fmi3SetContinuousStates", ALLOWED_SET_CONTINUOUS_STATES, |c| unsafe {
-            let mut x = [0.0; NX];
-            fmi3GetContinuousStates(c, x.as_mut_ptr(), NX);
-            fmi3SetContinuousStates(c, x.as_ptr(), NX)
-        }),
-        ("fmi3GetContinuousStateDerivatives", ALLOWED_GET_CONTINUOUS, |c| unsafe {
-            let mut dx = [0.0; NX];
-            fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), NX)
-        }),
-        ("fmi3GetNominalsOfContinuousStates", ALLOWED_GET_CONTINUOUS, |c| unsafe {
-            let mut x = [0.0; NX];
-            fmi3GetNominalsOfContinuousStates(c, x.as_mut_ptr(), NX)
-        }),
-        ("fmi3GetEventIndicators", ALLOWED_GET_CONTINUOUS, |c| unsafe {
-            let mut z = [0.0; 2];
-            fmi3GetEventIndicators(c, z.as_mut_ptr(), 2)
-        }),
-        ("fmi3EnterStepMode", ALLOWED_ENTER_STEP_MODE, |c| unsafe { fmi3EnterStepMode(c) }),
-        ("fmi3GetOutputDerivatives", ALLOWED_GET_OUTPUT_DERIVATIVES, |c| unsafe {
-            fmi3GetOutputDerivatives(c, null(), 0, null(), null_mut(), 0)
-        }),
+        (
+            "fmi3GetOutputDerivatives",
+            ALLOWED_GET_OUTPUT_DERIVATIVES,
+            |c| unsafe { fmi3GetOutputDerivatives(c, null(), 0, null(), null_mut(), 0) },
+        ),
         ("fmi3DoStep", ALLOWED_DO_STEP, |c| unsafe {
             let (mut a, mut b, mut d, mut t) = (0, 0, 0, 0.0);
             fmi3DoStep(c, 0.0, 1e-3, 1, &mut a, &mut b, &mut d, &mut t)
@@ -185,9 +235,12 @@ fn standard(name: &str) -> &'static [&'static str] {
             "ContinuousTimeMode",
             "StepMode",
         ],
-        "fmi3SetInt32" | "fmi3SetBoolean" => {
-            &["Instantiated", "InitializationMode", "EventMode", "StepMode"]
-        }
+        "fmi3SetInt32" | "fmi3SetBoolean" => &[
+            "Instantiated",
+            "InitializationMode",
+            "EventMode",
+            "StepMode",
+        ],
         "fmi3GetDirectionalDerivative" | "fmi3GetAdjointDerivative" => &[
             "InitializationMode",
             "EventMode",
@@ -249,10 +302,18 @@ fn every_function_is_refused_exactly_outside_its_mask() {
                 i.log.borrow()
             );
             if !allowed {
-                assert!(status >= fmi3Error, "{name} in {}: {status:?}", state.name());
+                assert!(
+                    status >= fmi3Error,
+                    "{name} in {}: {status:?}",
+                    state.name()
+                );
                 if state != ModelState::FATAL {
                     // fmi3Error: to Terminated.
-                    assert_eq!(unsafe { mode_of(i.c) }, Some(ModelState::TERMINATED), "{name}");
+                    assert_eq!(
+                        unsafe { mode_of(i.c) },
+                        Some(ModelState::TERMINATED),
+                        "{name}"
+                    );
                 } else {
                     assert_eq!(unsafe { mode_of(i.c) }, Some(ModelState::FATAL), "{name}");
                 }
@@ -270,9 +331,15 @@ fn functions_of_the_other_interface_are_refused() {
     let me = reach(ModelState::EVENT_MODE);
     assert_eq!(unsafe { fmi3EnterStepMode(me.c) }, fmi3Error);
     assert!(common::log3::logged(&me.log, "belongs to CoSimulation"));
+    // Terminated is in the mask of fmi3GetContinuousStates; a terminated Co-Simulation
+    // instance still has no continuous states to give.
     let cs = reach(STEP_MODE);
+    assert_eq!(unsafe { fmi3Terminate(cs.c) }, fmi3OK);
     let mut x = [0.0; NX];
-    assert_eq!(unsafe { fmi3GetContinuousStates(cs.c, x.as_mut_ptr(), NX) }, fmi3Error);
+    assert_eq!(
+        unsafe { fmi3GetContinuousStates(cs.c, x.as_mut_ptr(), NX) },
+        fmi3Error
+    );
     assert!(common::log3::logged(&cs.log, "belongs to ModelExchange"));
     let cs = reach(STEP_MODE);
     assert_eq!(unsafe { fmi3EnterEventMode(cs.c) }, fmi3Error);
@@ -289,18 +356,33 @@ fn model_exchange_life_cycle() {
         assert_eq!(unsafe { mode_of(c) }, Some(want));
     };
     unsafe {
-        step(fmi3EnterInitializationMode(c, 1, 1e-6, 0.0, 1, 1.0), ModelState::INITIALIZATION_MODE);
+        step(
+            fmi3EnterInitializationMode(c, 1, 1e-6, 0.0, 1, 1.0),
+            ModelState::INITIALIZATION_MODE,
+        );
         step(fmi3ExitInitializationMode(c), ModelState::EVENT_MODE);
-        step(fmi3EnterContinuousTimeMode(c), ModelState::CONTINUOUS_TIME_MODE);
+        step(
+            fmi3EnterContinuousTimeMode(c),
+            ModelState::CONTINUOUS_TIME_MODE,
+        );
         step(fmi3EnterEventMode(c), ModelState::EVENT_MODE);
-        step(fmi3EnterContinuousTimeMode(c), ModelState::CONTINUOUS_TIME_MODE);
+        step(
+            fmi3EnterContinuousTimeMode(c),
+            ModelState::CONTINUOUS_TIME_MODE,
+        );
         step(fmi3Terminate(c), ModelState::TERMINATED);
         step(fmi3Reset(c), ModelState::INSTANTIATED);
-        step(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), ModelState::INITIALIZATION_MODE);
+        step(
+            fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0),
+            ModelState::INITIALIZATION_MODE,
+        );
     }
     let cs = instance(true);
     unsafe {
-        assert_eq!(fmi3EnterInitializationMode(cs.c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        assert_eq!(
+            fmi3EnterInitializationMode(cs.c, 0, 0.0, 0.0, 0, 0.0),
+            fmi3OK
+        );
         assert_eq!(fmi3ExitInitializationMode(cs.c), fmi3OK);
         // Without event mode, Co-Simulation goes straight to Step Mode.
         assert_eq!(mode_of(cs.c), Some(STEP_MODE));
@@ -352,8 +434,17 @@ fn scheduled_execution_refuses() {
         )
     };
     assert!(c.is_null());
-    assert!(common::log3::logged(&log, "has no Scheduled Execution interface"));
+    assert!(common::log3::logged(
+        &log,
+        "has no Scheduled Execution interface"
+    ));
     let i = reach(STEP_MODE);
-    assert_eq!(unsafe { fmi3ActivateModelPartition(i.c, 0, 0.0) }, fmi3Error);
-    assert!(common::log3::logged(&i.log, "no Scheduled Execution interface"));
+    assert_eq!(
+        unsafe { fmi3ActivateModelPartition(i.c, 0, 0.0) },
+        fmi3Error
+    );
+    assert!(common::log3::logged(
+        &i.log,
+        "no Scheduled Execution interface"
+    ));
 }

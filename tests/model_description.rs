@@ -370,7 +370,10 @@ fn compiled_token_is_the_token_of_the_xml() {
             "{id}: the library was compiled with another instantiationToken than the generated \
              XML has: {HOW}"
         );
-        assert!(regex_like_uuid(attr), "token {attr} is not formatted like a UUID");
+        assert!(
+            regex_like_uuid(attr),
+            "token {attr} is not formatted like a UUID"
+        );
         // The FMI 2.0 and 3.0 descriptions differ, and so do their identities.
         assert_ne!(attr, guid, "{id}");
         assert_eq!(guid_attribute(&xml2), Some(guid));

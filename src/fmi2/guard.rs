@@ -79,9 +79,7 @@ pub unsafe fn with_instance_in<M: FmuModel>(
             }));
             match problem.status {
                 fmi2Status::fmi2Fatal => inst.mode = ModelState::FATAL,
-                fmi2Status::fmi2Error if inst.mode != ModelState::FATAL => {
-                    inst.mode = error_state
-                }
+                fmi2Status::fmi2Error if inst.mode != ModelState::FATAL => inst.mode = error_state,
                 _ => {}
             }
             problem.status

@@ -615,10 +615,17 @@ pub unsafe fn unsupported<M: FmuModel>(
     function: &'static str,
     why: &'static str,
 ) -> fmi3Status {
-    unsafe { with3::<M>(c, function, ALLOWED_UNSUPPORTED, |_| Err(Problem::error(why))) }
+    unsafe {
+        with3::<M>(c, function, ALLOWED_UNSUPPORTED, |_| {
+            Err(Problem::error(why))
+        })
+    }
 }
 
-pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn get_fmu_state<M: FmuModel>(
+    c: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
     unsafe {
         with3::<M>(c, "fmi3GetFMUState", ALLOWED_FMU_STATE, |inst| {
             let slot = out_ref(FMUState, "FMUState")?;
@@ -646,7 +653,10 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi3Instance, FMUState: fmi3FMUState
     }
 }
 
-pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn free_fmu_state<M: FmuModel>(
+    c: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
     unsafe {
         with3::<M>(c, "fmi3FreeFMUState", ALLOWED_FMU_STATE, |inst| {
             let Some(slot) = FMUState.as_mut() else {
@@ -822,7 +832,10 @@ pub unsafe fn get_adjoint_derivative<M: FmuModel>(
             scalar_vrs::<M>(k, "known")?;
             let w = slice(seed, nSeed, "seed")?;
             if let Some(i) = w.iter().position(|v| !v.is_finite()) {
-                return Err(Problem::error(format!("seed[{i}] = {} is not finite", w[i])));
+                return Err(Problem::error(format!(
+                    "seed[{i}] = {} is not finite",
+                    w[i]
+                )));
             }
             let out = slice_mut(sensitivity, nSensitivity, "sensitivity")?;
             let mut column = vec![0.0; u.len()];
@@ -862,8 +875,10 @@ pub unsafe fn update_discrete_states<M: FmuModel>(
                     nominalsOfContinuousStatesChanged,
                     "nominalsOfContinuousStatesChanged",
                 )?;
-                let values =
-                    out_ref(valuesOfContinuousStatesChanged, "valuesOfContinuousStatesChanged")?;
+                let values = out_ref(
+                    valuesOfContinuousStatesChanged,
+                    "valuesOfContinuousStatesChanged",
+                )?;
                 let defined = out_ref(nextEventTimeDefined, "nextEventTimeDefined")?;
                 let next = out_ref(nextEventTime, "nextEventTime")?;
                 let mut info = fmi2EventInfo::default();
@@ -974,20 +989,25 @@ pub unsafe fn get_event_indicators<M: FmuModel>(
     ni: size_t,
 ) -> fmi3Status {
     unsafe {
-        with3::<M>(c, "fmi3GetEventIndicators", ALLOWED_GET_CONTINUOUS, |inst| {
-            require(inst, Interface::ModelExchange)?;
-            let z = slice_mut(z, ni, "eventIndicators")?;
-            let nz = M::info().event_indicators.len();
-            if ni != nz {
-                return Err(Problem::error(format!(
-                    "asked for {ni} event indicators, the model has {nz}"
-                )));
-            }
-            if nz > 0 {
-                inst.event_indicators(z)?;
-            }
-            OK
-        })
+        with3::<M>(
+            c,
+            "fmi3GetEventIndicators",
+            ALLOWED_GET_CONTINUOUS,
+            |inst| {
+                require(inst, Interface::ModelExchange)?;
+                let z = slice_mut(z, ni, "eventIndicators")?;
+                let nz = M::info().event_indicators.len();
+                if ni != nz {
+                    return Err(Problem::error(format!(
+                        "asked for {ni} event indicators, the model has {nz}"
+                    )));
+                }
+                if nz > 0 {
+                    inst.event_indicators(z)?;
+                }
+                OK
+            },
+        )
     }
 }
 
@@ -997,10 +1017,15 @@ pub unsafe fn get_continuous_states<M: FmuModel>(
     nx: size_t,
 ) -> fmi3Status {
     unsafe {
-        with3::<M>(c, "fmi3GetContinuousStates", ALLOWED_GET_CONTINUOUS, |inst| {
-            require(inst, Interface::ModelExchange)?;
-            inst.get_continuous_states(slice_mut(x, nx, "continuousStates")?)
-        })
+        with3::<M>(
+            c,
+            "fmi3GetContinuousStates",
+            ALLOWED_GET_CONTINUOUS,
+            |inst| {
+                require(inst, Interface::ModelExchange)?;
+                inst.get_continuous_states(slice_mut(x, nx, "continuousStates")?)
+            },
+        )
     }
 }
 
@@ -1133,8 +1158,9 @@ pub unsafe fn do_step<M: FmuModel>(
                     *last = inst.time;
                     Ok(status)
                 }
-                Err(p) if p.status == fmi2Status::fmi2Discard
-                    && inst.mode == ModelState::STEP_FAILED =>
+                Err(p)
+                    if p.status == fmi2Status::fmi2Discard
+                        && inst.mode == ModelState::STEP_FAILED =>
                 {
                     inst.mode = STEP_MODE;
                     inst.log(fmi2Status::fmi2Warning, &p.message);

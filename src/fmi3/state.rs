@@ -8,8 +8,8 @@
 //! calls StepComplete (the same state: between two steps). Configuration, Reconfiguration,
 //! Intermediate Update and Clock Activation Mode are never entered (no structural parameters,
 //! no intermediate update, no clocks): the functions that would enter them return fmi3Error.
-pub use crate::fmi2::ModelState;
 use crate::fmi2::Mask;
+pub use crate::fmi2::ModelState;
 
 /// The names FMI 3.0 gives the states.
 pub fn name(s: ModelState) -> &'static str {

@@ -9,8 +9,7 @@ use crate::fmi2::guid::token_of_xml;
 use crate::fmi2::instance::LOG_CATEGORIES;
 use crate::fmi2::xml::xml_escape;
 use crate::fmu::{
-    dependencies, real_text, Access, Causality, Defaults, FmuModel, Initial, Variability,
-    Variable,
+    dependencies, real_text, Access, Causality, Defaults, FmuModel, Initial, Variability, Variable,
 };
 use crate::model::ModelError;
 use std::fmt::Write as _;
@@ -297,15 +296,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
                 );
             }
             Some(_) => {}
-            None => variable(
-                &mut o,
-                v,
-                v.name,
-                vr,
-                v.description,
-                d.start_value(v),
-                None,
-            ),
+            None => variable(&mut o, v, v.name, vr, v.description, d.start_value(v), None),
         }
     }
     for (i, (name, desc)) in info.event_indicators.iter().enumerate() {
@@ -332,7 +323,12 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
     }
     for (vr, v) in info.variables.iter().enumerate() {
         if let Access::Derivative(_) = v.access {
-            unknown(&mut o, "ContinuousStateDerivative", vr as u32, deps_of(vr as u32));
+            unknown(
+                &mut o,
+                "ContinuousStateDerivative",
+                vr as u32,
+                deps_of(vr as u32),
+            );
         }
     }
     for (vr, v) in info.variables.iter().enumerate() {

@@ -8,6 +8,6 @@ mod table;
 pub use self::docs::{documentation_html, variables_markdown};
 pub use self::structure::{dependencies, DependencyTable};
 pub use self::table::{
-    real_text, unit, Access, ArrayGroup, At, Causality, DefaultExperiment, Defaults, Enumeration, FmuModel,
-    Initial, ModelInfo, Reaction, StructureSample, Unit, Variability, Variable,
+    real_text, unit, Access, ArrayGroup, At, Causality, DefaultExperiment, Defaults, Enumeration,
+    FmuModel, Initial, ModelInfo, Reaction, StructureSample, Unit, Variability, Variable,
 };
