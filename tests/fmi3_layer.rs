@@ -460,13 +460,13 @@ fn waypoint_arrays_are_the_fmi2_scalars() {
         let n_wp = vr::<SteeringFmu>("n_wp");
         s2::fmi2SetInteger(c2, &n_wp, 1, &7);
     }
-    let p3 = blob3::<SteeringFmu>(
+    let p3 = blob3(
         c,
         s3::fmi3GetFMUState,
         s3::fmi3SerializedFMUStateSize,
         s3::fmi3SerializeFMUState,
     );
-    let p2 = blob2::<SteeringFmu>(
+    let p2 = blob2(
         c2,
         s2::fmi2GetFMUstate,
         s2::fmi2SerializedFMUstateSize,
@@ -493,7 +493,7 @@ type GetState3 = unsafe extern "C" fn(fmi3Instance, *mut fmi3FMUState) -> fmi3St
 type Size3 = unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut usize) -> fmi3Status;
 type Ser3 = unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut u8, usize) -> fmi3Status;
 
-fn blob3<M>(c: fmi3Instance, get: GetState3, size: Size3, ser: Ser3) -> Vec<u8> {
+fn blob3(c: fmi3Instance, get: GetState3, size: Size3, ser: Ser3) -> Vec<u8> {
     unsafe {
         let mut s = null_mut();
         assert_eq!(get(c, &mut s), fmi3OK);
@@ -511,7 +511,7 @@ type Size2 = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fm
 type Ser2 =
     unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut libc::c_char, usize) -> fmi2Status;
 
-fn blob2<M>(c: fmi2Component, get: GetState2, size: Size2, ser: Ser2) -> Vec<u8> {
+fn blob2(c: fmi2Component, get: GetState2, size: Size2, ser: Ser2) -> Vec<u8> {
     unsafe {
         let mut s = null_mut();
         assert_eq!(get(c, &mut s), fmi2Status::fmi2OK);
@@ -565,7 +565,7 @@ fn fmu_state_blobs_round_trip_and_are_refused_across_versions() {
     init(c, 10.0);
     unsafe { r3::fmi3SetFloat64(c, torque.as_ptr(), 2, [0.02, 0.01].as_ptr(), 2) };
     let t = drive3(c, 0.0, 10, 0.01);
-    let blob = blob3::<RobotFmu>(
+    let blob = blob3(
         c,
         r3::fmi3GetFMUState,
         r3::fmi3SerializedFMUStateSize,
@@ -620,7 +620,7 @@ fn fmu_state_blobs_round_trip_and_are_refused_across_versions() {
     assert!(log2.borrow().iter().any(|r| r
         .message
         .contains("this is a serialized FMI 3.0 FMU state; an FMI 2.0 FMU cannot restore it")));
-    let blob_2 = blob2::<RobotFmu>(
+    let blob_2 = blob2(
         c2,
         r2::fmi2GetFMUstate,
         r2::fmi2SerializedFMUstateSize,
@@ -1085,7 +1085,7 @@ fn a_model_stop_is_terminate_simulation_not_discard() {
             assert_eq!(s, fmi3Warning, "{:?}", log.borrow());
             assert_eq!(term, 1);
             assert_eq!(early, early_allowed);
-            assert!(last >= 0.0 && last < 0.1, "{last}");
+            assert!((0.0..0.1).contains(&last), "{last}");
             assert_eq!(
                 get3(c, &[origami_robot::fmi3::view::time_vr::<RobotFmu>()], 1),
                 vec![last]

@@ -239,10 +239,12 @@ pub unsafe fn instantiate_scheduled_execution<M: FmuModel>(
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: NULL or NUL-terminated by the C contract.
-        let name = (!instanceName.is_null())
-            .then(|| unsafe { CStr::from_ptr(instanceName) }.to_owned())
-            .unwrap_or_else(|| c"(no name)".to_owned());
+        let name = if instanceName.is_null() {
+            c"(no name)".to_owned()
+        } else {
+            // SAFETY: NUL-terminated by the C contract.
+            unsafe { CStr::from_ptr(instanceName) }.to_owned()
+        };
         Logger::fmi3(logMessage, environment, true).log(
             &name,
             fmi2Status::fmi2Error,
