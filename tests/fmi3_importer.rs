@@ -2,6 +2,14 @@
 //! (feature `fmi3`: it unzips the archive, parses the XML with `fmi-schema`, dlopens
 //! `binaries/x86_64-linux/OrigamiRobot.so` and binds the functions), run Model Exchange and
 //! Co-Simulation through it, and compare with the model and with the FMI 2.0 layer.
+//!
+//! `fmi-schema` 0.8.0 (the XML reader of `fmi` 0.8.0) cannot parse our FMI 3.0 model
+//! descriptions, which the FMI 3.0 XSD, fmpy and fmutool accept: it refuses unknown
+//! attributes, reads the `<BaseUnit>` exponents of kelvin and ampere as `k` and `a` (the
+//! schema spells them `K` and `A`), and its `Float64` has no `unit`, `displayUnit` or
+//! `nominal`. `the_fmi_crate_refuses_our_fmi3_xml` pins that down; the other tests load a
+//! copy of the FMU whose XML has those spelled `k`/`a` and the three attributes left out (the
+//! library never reads the XML), so that the importer drives the real binary.
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet, ModelExchange};
 use fmi::traits::FmiImport;
@@ -27,8 +35,65 @@ fn fmu() -> &'static PathBuf {
     })
 }
 
+/// The FMU with the XML cut down to what fmi-schema 0.8.0 reads (module doc).
+fn patched_fmu() -> &'static PathBuf {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| {
+        use std::io::{Read, Write};
+        let src = fmu();
+        let out = src.with_file_name("OrigamiRobot-lowercase-base-units.fmu");
+        let mut zin = zip::ZipArchive::new(std::fs::File::open(src).unwrap()).unwrap();
+        let mut zout = zip::ZipWriter::new(std::fs::File::create(&out).unwrap());
+        for i in 0..zin.len() {
+            let mut f = zin.by_index(i).unwrap();
+            let name = f.name().to_owned();
+            let mut data = Vec::new();
+            f.read_to_end(&mut data).unwrap();
+            if name == "modelDescription.xml" {
+                let xml = String::from_utf8(data).unwrap();
+                let fixed: Vec<String> = xml
+                    .lines()
+                    .map(|l| {
+                        let t = l.trim_start();
+                        let cut = ["unit=\"", "displayUnit=\"", "nominal=\""]
+                            .iter()
+                            .any(|a| t.starts_with(a));
+                        if cut {
+                            // Keep what follows the attribute's closing quote ("/>", ">").
+                            let rest = &t[t.find('"').unwrap() + 1..];
+                            rest[rest.find('"').unwrap() + 1..].to_owned()
+                        } else if t.starts_with("<BaseUnit") {
+                            l.replace(" K=", " k=").replace(" A=", " a=")
+                        } else {
+                            l.to_owned()
+                        }
+                    })
+                    .collect();
+                data = (fixed.join("\n") + "\n").into_bytes();
+            }
+            zout.start_file(name, zip::write::SimpleFileOptions::default())
+                .unwrap();
+            zout.write_all(&data).unwrap();
+        }
+        zout.finish().unwrap();
+        out
+    })
+}
+
 fn import() -> Fmi3Import {
-    fmi::import::from_path(fmu()).expect("the fmi crate loads the FMI 3.0 FMU")
+    fmi::import::from_path(patched_fmu()).expect("the fmi crate loads the FMI 3.0 FMU")
+}
+
+#[test]
+fn the_fmi_crate_refuses_our_fmi3_xml() {
+    let err = fmi::import::from_path::<Fmi3Import>(fmu()).expect_err(
+        "fmi-schema now reads <BaseUnit K=...>: drop the lower-case copy from these tests",
+    );
+    let text = format!("{err:?}");
+    assert!(
+        text.contains("BaseUnit") && text.contains("\"K\""),
+        "another reason: {text}"
+    );
 }
 
 fn vr(name: &str) -> u32 {
@@ -47,7 +112,9 @@ fn the_importer_reads_the_model_description() {
 #[test]
 fn model_exchange_through_the_importer_gives_the_model_derivatives() {
     let imp = import();
-    let mut me = imp.instantiate_me("robot3", false, true).expect("instantiate");
+    let mut me = imp
+        .instantiate_me("robot3", false, true)
+        .expect("instantiate");
     me.set_float64(&[vr("tau_A")], &[0.03]).unwrap();
     me.enter_initialization_mode(Some(1e-6), 0.0, None).unwrap();
     me.exit_initialization_mode().unwrap();
@@ -122,7 +189,10 @@ fn co_simulation_through_the_importer_equals_fmi2() {
         cs.do_step(t, 0.02, true, &mut event, &mut term, &mut early, &mut last)
             .unwrap();
         assert!(!event && !term && !early);
-        assert_eq!(unsafe { r2::fmi2DoStep(c2, t, 0.02, 1) }, fmi2Status::fmi2OK);
+        assert_eq!(
+            unsafe { r2::fmi2DoStep(c2, t, 0.02, 1) },
+            fmi2Status::fmi2OK
+        );
         t = last;
     }
     assert!((t - 2.0).abs() < 1e-12);
