@@ -1,7 +1,10 @@
 //! Packs the FMUs: `modelDescription.xml` (generated from the model's variable table),
 //! one binary per platform (`binaries/linux64/<id>.so`, `binaries/win64/<id>.dll`: the
 //! cdylib of the model's crate under `fmus/`, renamed; [`crate::platform`]) and
-//! `documentation/index.html` (generated from the same table).
+//! `documentation/index.html` (generated from the same table); and the FMI 3.0 FMUs the same
+//! way into `target/fmu3/`, with `binaries/x86_64-linux/<id>.so` (`x86_64-windows/<id>.dll`)
+//! from the crates under `fmus3/` (cargo library `<id>3`, so that the two libraries of one
+//! model do not collide in `target/<profile>/`; renamed when packed).
 //!
 //! [`build_fmus`] only packs: the libraries must have been built (`cargo build --release
 //! --workspace`, or [`cargo_build_libraries`], which `cargo run --release --bin build-fmu`
@@ -24,7 +27,54 @@ pub const FMUS: &[(&str, &str)] = &[
     ("fmu-steering", "Steering"),
 ];
 
-/// How cargo names the cdylib of a model on the host.
+/// The FMI 3.0 FMUs: cargo package of the library and model identifier.
+pub const FMUS3: &[(&str, &str)] = &[
+    ("fmu3-origami-robot", "OrigamiRobot"),
+    ("fmu3-sma-heater", "SmaHeater"),
+    ("fmu3-steering", "Steering"),
+];
+
+/// The FMI version an FMU is packed for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+impl Fmi {
+    /// cargo's library name of a model's cdylib for this version (`<id>`, `<id>3`).
+    pub fn library_name(self, identifier: &str) -> String {
+        match self {
+            Fmi::V2 => identifier.to_owned(),
+            Fmi::V3 => format!("{identifier}3"),
+        }
+    }
+
+    /// The identity compiled into the library (GUID or instantiationToken).
+    fn identity<M: FmuModel>(self) -> &'static str {
+        match self {
+            Fmi::V2 => M::info().guid,
+            Fmi::V3 => M::info().token,
+        }
+    }
+
+    /// The archive entry of platform `p`'s binary, where this version has a folder for it.
+    fn binary_entry(self, p: &Platform, identifier: &str) -> Option<String> {
+        match self {
+            Fmi::V2 => p.fmi2_binary(identifier),
+            Fmi::V3 => Some(p.fmi3_binary(identifier)),
+        }
+    }
+
+    fn packages(self) -> &'static [(&'static str, &'static str)] {
+        match self {
+            Fmi::V2 => FMUS,
+            Fmi::V3 => FMUS3,
+        }
+    }
+}
+
+/// How cargo names the FMI 2.0 cdylib of a model on the host.
 pub fn library_file(identifier: &str) -> String {
     host_platform().library_file(identifier)
 }
@@ -59,6 +109,11 @@ pub fn default_fmu_dir() -> Result<PathBuf, String> {
     Ok(target.join("fmu"))
 }
 
+/// `target/fmu3`: where the FMI 3.0 FMUs go.
+pub fn default_fmu3_dir() -> Result<PathBuf, String> {
+    Ok(default_fmu_dir()?.with_file_name("fmu3"))
+}
+
 /// Build the FMU libraries with cargo, in the profile of the running executable (the
 /// `xtask` way: `cargo run --bin build-fmu` builds the binary, which builds the libraries):
 /// for the host, then for every other FMI 2.0 platform whose toolchain is installed
@@ -78,9 +133,13 @@ pub fn cargo_build_libraries() -> Result<Vec<&'static Platform>, String> {
     Ok(built)
 }
 
-/// `cargo build [--release] [--target <triple>] -p <each FMU crate>`.
+/// `cargo build [--release] [--target <triple>] -p <each FMU crate>` (FMI 2.0 and 3.0).
 pub fn cargo_build_for(target: Option<&Platform>) -> Result<(), String> {
-    let packages: Vec<&str> = FMUS.iter().map(|(package, _)| *package).collect();
+    let packages: Vec<&str> = FMUS
+        .iter()
+        .chain(FMUS3)
+        .map(|(package, _)| *package)
+        .collect();
     cargo_build_packages(target, &packages)
 }
 
@@ -127,23 +186,26 @@ pub fn built_platforms() -> Vec<&'static Platform> {
     }
     let mut built = vec![host_platform()];
     built.extend(cross.into_iter().filter(|p| {
-        FMUS.iter()
-            .all(|(_, id)| platform_library_path(p, id).is_ok_and(|path| path.is_file()))
+        [Fmi::V2, Fmi::V3].iter().all(|&fmi| {
+            fmi.packages().iter().all(|(_, id)| {
+                platform_library_path(p, &fmi.library_name(id)).is_ok_and(|path| path.is_file())
+            })
+        })
     }));
     built
 }
 
-/// Where the library of model `identifier` for platform `p` is built in this profile.
-pub fn platform_library_path(p: &Platform, identifier: &str) -> Result<PathBuf, String> {
+/// Where the library whose cargo name is `name` for platform `p` is built in this profile.
+pub fn platform_library_path(p: &Platform, name: &str) -> Result<PathBuf, String> {
     let profile = profile_dir()?;
-    let (Some(name), Some(target)) = (profile.file_name(), profile.parent()) else {
+    let (Some(profile_name), Some(target)) = (profile.file_name(), profile.parent()) else {
         return Err(format!(
             "{} is no cargo profile directory",
             profile.display()
         ));
     };
-    let dir = p.profile_dir(target, &name.to_string_lossy());
-    Ok(dir.join(p.library_file(identifier)))
+    let dir = p.profile_dir(target, &profile_name.to_string_lossy());
+    Ok(dir.join(p.library_file(name)))
 }
 
 fn contains(haystack: &[u8], needle: &[u8]) -> bool {
@@ -159,8 +221,15 @@ pub fn find_library<M: FmuModel>() -> Result<PathBuf, String> {
 
 /// [`find_library`] for platform `p`.
 pub fn find_platform_library<M: FmuModel>(p: &Platform) -> Result<PathBuf, String> {
+    find_library_for::<M>(p, Fmi::V2)
+}
+
+/// The library of model `M` for platform `p` and FMI version `fmi`, checked to carry the
+/// GUID (FMI 2.0) or instantiationToken (FMI 3.0) compiled into this crate.
+pub fn find_library_for<M: FmuModel>(p: &Platform, fmi: Fmi) -> Result<PathBuf, String> {
     let info = M::info();
-    let path = platform_library_path(p, info.identifier)?;
+    let path = platform_library_path(p, &fmi.library_name(info.identifier))?;
+    let identity = fmi.identity::<M>();
     let build = if p.is_host() {
         "`cargo build --release --workspace` or `cargo run --release --bin build-fmu`".to_owned()
     } else {
@@ -176,13 +245,13 @@ pub fn find_platform_library<M: FmuModel>(p: &Platform) -> Result<PathBuf, Strin
         ));
     }
     let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    if !contains(&bytes, info.guid.as_bytes()) {
+    if !contains(&bytes, identity.as_bytes()) {
         return Err(format!(
-            "{} is stale: it was not built from the current modelDescription/{}.xml (GUID {}); \
+            "{} is stale: it was not built from the current model description of {} ({}); \
              rebuild it with {build}",
             path.display(),
             info.identifier,
-            info.guid
+            identity
         ));
     }
     Ok(path)
@@ -206,10 +275,37 @@ pub fn checked_model_description<M: FmuModel>() -> Result<String, String> {
     Ok(xml)
 }
 
-/// Build `<out_dir>/<id>.fmu` for model `M` with the host's binary only, and return its
-/// path.
+/// The generated FMI 3.0 model description, checked against the token compiled in.
+pub fn checked_model_description3<M: FmuModel>() -> Result<String, String> {
+    let info = M::info();
+    let xml = crate::fmi3::xml::model_description_xml::<M>().map_err(|e| {
+        format!(
+            "cannot generate the FMI 3.0 XML of {}: {e}",
+            info.identifier
+        )
+    })?;
+    let token = crate::fmi2::guid::token_attribute(&xml).unwrap_or("");
+    if token != info.token {
+        return Err(format!(
+            "the library was compiled with instantiationToken {}, but the FMI 3.0 model \
+             description of {} generated now has {token}: regenerate the committed XML with \
+             `UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test model_description`, then \
+             rebuild",
+            info.token, info.identifier
+        ));
+    }
+    Ok(xml)
+}
+
+/// Build `<out_dir>/<id>.fmu` (FMI 2.0) for model `M` with the host's binary only, and
+/// return its path.
 pub fn build_fmu<M: FmuModel>(out_dir: &Path) -> Result<PathBuf, String> {
-    build_fmu_for::<M>(out_dir, &[host_platform()])
+    build_fmu_for::<M>(out_dir, &[host_platform()], Fmi::V2)
+}
+
+/// [`build_fmu`] for FMI 3.0.
+pub fn build_fmu3<M: FmuModel>(out_dir: &Path) -> Result<PathBuf, String> {
+    build_fmu_for::<M>(out_dir, &[host_platform()], Fmi::V3)
 }
 
 /// The platforms an FMI 2.0 FMU carries, for its documentation: `linux64, win64`.
@@ -218,33 +314,50 @@ pub fn platform_list(platforms: &[&Platform]) -> String {
     dirs.join(", ")
 }
 
-/// Build `<out_dir>/<id>.fmu` for model `M` with a binary for each of `platforms` (each
-/// must have an FMI 2.0 folder), and return its path.
+/// The platforms an FMI 3.0 FMU carries: `x86_64-linux, x86_64-windows`.
+pub fn platform_list3(platforms: &[&Platform]) -> String {
+    let dirs: Vec<&str> = platforms.iter().map(|p| p.fmi3_dir).collect();
+    dirs.join(", ")
+}
+
+/// Build `<out_dir>/<id>.fmu` for model `M` and FMI version `fmi` with a binary for each of
+/// `platforms` (for FMI 2.0 each must have an FMI 2.0 folder), and return its path.
 pub fn build_fmu_for<M: FmuModel>(
     out_dir: &Path,
     platforms: &[&Platform],
+    fmi: Fmi,
 ) -> Result<PathBuf, String> {
     let id = M::info().identifier;
-    let xml = checked_model_description::<M>()?;
+    let (xml, what) = match fmi {
+        Fmi::V2 => (
+            checked_model_description::<M>()?,
+            format!(
+                "FMI 2.0 Model Exchange and Co-Simulation (an embedded error-controlled \
+                 Dormand–Prince 5(4) or 8(5,3) solver), binaries for {}",
+                platform_list(platforms)
+            ),
+        ),
+        Fmi::V3 => (
+            checked_model_description3::<M>()?,
+            format!(
+                "FMI 3.0 Model Exchange and Co-Simulation (the same embedded error-controlled \
+                 solver as the FMI 2.0 FMU), binaries for {}",
+                platform_list3(platforms)
+            ),
+        ),
+    };
     let mut binaries = vec![];
     for p in platforms {
-        let entry = p
-            .fmi2_binary(id)
+        let entry = fmi
+            .binary_entry(p, id)
             .ok_or_else(|| format!("FMI 2.0 has no binaries folder for {}", p.triple))?;
-        let library = find_platform_library::<M>(p)?;
+        let library = find_library_for::<M>(p, fmi)?;
         let bytes = std::fs::read(&library)
             .map_err(|e| format!("cannot read {}: {e}", library.display()))?;
         binaries.push((entry, bytes));
     }
-    let html = documentation_html::<M>(
-        id,
-        &format!(
-            "FMI 2.0 Model Exchange and Co-Simulation (an embedded error-controlled \
-             Dormand–Prince 5(4) solver), binaries for {}",
-            platform_list(platforms)
-        ),
-    )
-    .map_err(|e| format!("cannot generate the documentation: {e}"))?;
+    let html = documentation_html::<M>(id, &what)
+        .map_err(|e| format!("cannot generate the documentation: {e}"))?;
     std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{id}.fmu"));
@@ -281,10 +394,25 @@ pub fn build_fmus(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
 
 /// Pack every FMU of the project into `out_dir`, with a binary for each of `platforms`.
 pub fn build_fmus_for(out_dir: &Path, platforms: &[&Platform]) -> Result<Vec<PathBuf>, String> {
+    build_all(out_dir, platforms, Fmi::V2)
+}
+
+/// Pack every FMI 3.0 FMU of the project into `out_dir` (`target/fmu3` by default) with the
+/// host's binaries only.
+pub fn build_fmus3(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    build_fmus3_for(out_dir, &[host_platform()])
+}
+
+/// Pack every FMI 3.0 FMU of the project into `out_dir`, a binary for each of `platforms`.
+pub fn build_fmus3_for(out_dir: &Path, platforms: &[&Platform]) -> Result<Vec<PathBuf>, String> {
+    build_all(out_dir, platforms, Fmi::V3)
+}
+
+fn build_all(out_dir: &Path, platforms: &[&Platform], fmi: Fmi) -> Result<Vec<PathBuf>, String> {
     Ok(vec![
-        build_fmu_for::<RobotFmu>(out_dir, platforms)?,
-        build_fmu_for::<HeaterFmu>(out_dir, platforms)?,
-        build_fmu_for::<SteeringFmu>(out_dir, platforms)?,
+        build_fmu_for::<RobotFmu>(out_dir, platforms, fmi)?,
+        build_fmu_for::<HeaterFmu>(out_dir, platforms, fmi)?,
+        build_fmu_for::<SteeringFmu>(out_dir, platforms, fmi)?,
     ])
 }
 

@@ -192,6 +192,20 @@ fn dense_output_is_seventh_order_inside_every_step() {
         let e = (y[0] - 0.2f64.cos()).abs();
         assert!(e > 1e-6 && e < 1e-3, "Hermite {e:e}");
     }
+    // Turned off after a step: nothing is prepared any more (no evaluation, still cubic).
+    let mut ig = Dop853::new(2, fixed(0.4));
+    let (mut t, mut x) = (0.0, [1.0, 0.0]);
+    ig.step(&mut Oscillator, &mut t, &mut x, 4.0).unwrap();
+    ig.set_dense_output(false);
+    let before = ig.stats.evaluations;
+    ig.prepare_dense(&mut Oscillator).unwrap();
+    assert_eq!(ig.stats.evaluations, before);
+    let mut y = [0.0; 2];
+    ig.dense(0.2, &mut y);
+    assert!(
+        (y[0] - 0.2f64.cos()).abs() > 1e-6,
+        "still the Hermite interpolant"
+    );
 }
 
 /// Under error control: the error falls with the tolerance, energy and angular momentum of

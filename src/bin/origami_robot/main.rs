@@ -28,7 +28,8 @@ fn project_root() -> PathBuf {
 const USAGE: &str = "\
 usage:
   origami-robot [fig11] [--scenario FILE] [--no-build] [--cs] [--fmu FMU] [--out DIR]
-      build the FMUs (target/fmu/), load OrigamiRobot.fmu (or FMU) like an importer and
+      build the FMUs (target/fmu/, FMI 3.0 in target/fmu3/), load OrigamiRobot.fmu (or FMU)
+      like an importer and
       run the scenario (default scenarios/fig11.toml); writes target/scenarios/<name>.csv
       and .svg (or into DIR)
   origami-robot run FILE... [--no-build] [--cs | --me] [--fmu FMU] [--out DIR] [--stop-time T]
@@ -122,6 +123,7 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
     if build {
         let platforms = packaging::cargo_build_libraries()?;
         packaging::build_fmus_for(&fmu_dir, &platforms)
+            .and_then(|_| packaging::build_fmus3_for(&packaging::default_fmu3_dir()?, &platforms))
             .map_err(|e| format!("packaging the FMUs failed: {e}"))?;
     }
     if o.no_files && summary.is_none() {
