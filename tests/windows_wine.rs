@@ -269,6 +269,56 @@ fn win64_binaries_export_the_fmi2_functions_and_import_only_system_dlls() {
     }
 }
 
+/// The FMI 3.0 FMUs carry the same platform as `binaries/x86_64-windows/<id>.dll` (the
+/// crates under `fmus3/`, renamed): the instantiationToken in both binaries, exactly the
+/// FMI 3.0 functions exported, only system DLLs imported.
+#[test]
+#[ignore = "needs MinGW-w64 and the Windows builds: scripts/test runs it"]
+fn fmi3_windows_binaries_export_the_fmi3_functions_and_import_only_system_dlls() {
+    let wanted: BTreeSet<String> = origami_robot::fmi3::FUNCTION_NAMES
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    for id in FMUS {
+        let fmu = target().join("fmu3").join(format!("{id}.fmu"));
+        assert!(fmu.is_file(), "{} missing: build-fmu", fmu.display());
+        let dll_bytes = zip_entry(&fmu, &format!("binaries/x86_64-windows/{id}.dll"));
+        let so_bytes = zip_entry(&fmu, &format!("binaries/x86_64-linux/{id}.so"));
+        let md = String::from_utf8(zip_entry(&fmu, "modelDescription.xml")).unwrap();
+        let token = origami_robot::fmi2::guid::token_attribute(&md).unwrap();
+        for (what, bytes) in [("dll", &dll_bytes), ("so", &so_bytes)] {
+            assert!(
+                bytes.windows(token.len()).any(|w| w == token.as_bytes()),
+                "{id}.{what} (FMI 3.0) lacks the token {token}"
+            );
+        }
+        let dll = dir.path().join(format!("{id}.dll"));
+        std::fs::write(&dll, &dll_bytes).unwrap();
+        let (exports, imports) = pe_tables(&dll);
+        assert_eq!(exports, wanted, "{id}.dll (FMI 3.0) exports");
+        assert!(
+            imports.iter().all(|i| [
+                "kernel32.dll",
+                "ntdll.dll",
+                "msvcrt.dll",
+                "advapi32.dll",
+                "bcryptprimitives.dll",
+                "ws2_32.dll",
+                "userenv.dll"
+            ]
+            .contains(&i.as_str())
+                || i.starts_with("api-ms-win-core-")),
+            "{id}.dll (FMI 3.0) imports {imports:?}"
+        );
+        let docs = String::from_utf8(zip_entry(&fmu, "documentation/index.html")).unwrap();
+        assert!(
+            docs.contains("binaries for x86_64-linux, x86_64-windows"),
+            "{id}: FMI 3.0 documentation"
+        );
+    }
+}
+
 /// A CSV as its header and rows of numbers.
 fn read_csv(p: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
