@@ -127,10 +127,14 @@ def test_fmutool_check_finds_an_fmi3_error(extracted3, tmp_path):
 def test_binary_and_exact_fmi3_symbols(model, extracted3):
     d = extracted3[model]
     binaries = sorted(str(p.relative_to(d)) for p in (d / "binaries").rglob("*") if p.is_file())
-    assert binaries == [f"binaries/x86_64-linux/{model}.so"]
+    so = f"binaries/x86_64-linux/{model}.so"
+    # The Windows DLL is there when the cross toolchain was (scripts/test installs it; its
+    # exports are checked with objdump in tests/windows_wine.rs); nothing else ever is.
+    assert so in binaries and set(binaries) <= {so, f"binaries/x86_64-windows/{model}.dll"}, \
+        binaries
     nm = shutil.which("nm")
     assert nm, "nm (Debian binutils) is not installed"
-    r = subprocess.run([nm, "-D", "--defined-only", str(d / binaries[0])], capture_output=True,
+    r = subprocess.run([nm, "-D", "--defined-only", str(d / so)], capture_output=True,
                        text=True, check=True)
     exported = {line.split()[-1] for line in r.stdout.splitlines() if line.strip()}
     assert exported == FMI3_FUNCTIONS, (exported - FMI3_FUNCTIONS, FMI3_FUNCTIONS - exported)
