@@ -22,54 +22,22 @@ use origami_robot::platform::WINDOWS_X86_64;
 
 const FMUS: [&str; 3] = ["OrigamiRobot", "SmaHeater", "Steering"];
 
-/// FMI 2.0 (sections 2.1, 3.2 and 4.2): the common functions, those of Model Exchange and
-/// those of Co-Simulation.
-const FMI2_FUNCTIONS: [&str; 44] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
+/// DLLs every Windows 10 or newer has (KnownDLLs; bcryptprimitives.dll is where ProcessPrng
+/// lives), besides the `api-ms-win-core-*` API sets.
+const SYSTEM_DLLS: [&str; 7] = [
+    "kernel32.dll",
+    "ntdll.dll",
+    "msvcrt.dll",
+    "advapi32.dll",
+    "bcryptprimitives.dll",
+    "ws2_32.dll",
+    "userenv.dll",
 ];
+
+/// Whether a Windows machine has this imported DLL.
+fn is_system_dll(name: &str) -> bool {
+    SYSTEM_DLLS.contains(&name) || name.starts_with("api-ms-win-core-")
+}
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -223,20 +191,14 @@ fn pe_tables(dll: &Path) -> (BTreeSet<String>, BTreeSet<String>) {
 #[test]
 #[ignore = "needs MinGW-w64, Wine and the Windows builds: scripts/test runs it"]
 fn win64_binaries_export_the_fmi2_functions_and_import_only_system_dlls() {
-    let wanted: BTreeSet<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    // The crate's list (checked against the standard's by the Linux conformance tests).
+    let wanted: BTreeSet<String> = origami_robot::fmi2::FUNCTION_NAMES
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     assert_eq!(wanted.len(), 44);
     // The master's table is a subset (it resolves the functions it calls).
     assert!(Api::SYMBOLS.iter().all(|s| wanted.contains(*s)));
-    // KnownDLLs and API sets of Windows 10; bcryptprimitives.dll is where ProcessPrng lives.
-    let system = [
-        "kernel32.dll",
-        "ntdll.dll",
-        "msvcrt.dll",
-        "advapi32.dll",
-        "bcryptprimitives.dll",
-        "ws2_32.dll",
-        "userenv.dll",
-    ];
     let dir = tempfile::tempdir().unwrap();
     for id in FMUS {
         let fmu = packed(id);
@@ -256,7 +218,7 @@ fn win64_binaries_export_the_fmi2_functions_and_import_only_system_dlls() {
         assert_eq!(exports, wanted, "{id}.dll exports");
         for i in &imports {
             assert!(
-                system.contains(&i.as_str()) || i.starts_with("api-ms-win-core-"),
+                is_system_dll(i),
                 "{id}.dll imports {i}, which a Windows machine may lack: {imports:?}"
             );
         }
@@ -298,17 +260,7 @@ fn fmi3_windows_binaries_export_the_fmi3_functions_and_import_only_system_dlls()
         let (exports, imports) = pe_tables(&dll);
         assert_eq!(exports, wanted, "{id}.dll (FMI 3.0) exports");
         assert!(
-            imports.iter().all(|i| [
-                "kernel32.dll",
-                "ntdll.dll",
-                "msvcrt.dll",
-                "advapi32.dll",
-                "bcryptprimitives.dll",
-                "ws2_32.dll",
-                "userenv.dll"
-            ]
-            .contains(&i.as_str())
-                || i.starts_with("api-ms-win-core-")),
+            imports.iter().all(|i| is_system_dll(i)),
             "{id}.dll (FMI 3.0) imports {imports:?}"
         );
         let docs = String::from_utf8(zip_entry(&fmu, "documentation/index.html")).unwrap();
