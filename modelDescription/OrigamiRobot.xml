@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{393d7484-e48f-2af9-4dc2-5b746252d27b}"
+  guid="{b52305d9-cfec-2011-b53b-81fb41e13765}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -107,6 +107,12 @@
         <Item name="ignore" value="1" description="No check: the event indicators are constant 1 and cost nothing"/>
         <Item name="warn" value="2" description="A warning, once per run and wheel, the first time its normal force is negative"/>
         <Item name="stop" value="3" description="The run ends where a normal force crosses zero (fmi2Discard in Co-Simulation, terminateSimulation in Model Exchange)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Enumeration>
+        <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+        <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -1071,6 +1077,16 @@
       variability="fixed"
       initial="exact">
       <Enumeration declaredType="LiftOff" start="2"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable
+      name="invalid_inputs"
+      valueReference="96"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="InvalidInputs" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmaHeater"
-  guid="{62410bfb-9b02-56c4-50b0-bcf174c7c97c}"
+  guid="{55e40bcf-035a-cc92-976e-9aefa5f66bda}"
   description="Thermal plant of the SMA springs of the origami-wheel robot: Joule heating, convection and the thermomechanical heat of the Falk springs"
   author="The origami_robot developers"
   version="0.1.0"
@@ -94,6 +94,12 @@
       <Enumeration>
         <Item name="series" value="1" description="One current flows through the springs of a wheel in turn"/>
         <Item name="parallel" value="2" description="The springs of a wheel share the current"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Enumeration>
+        <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+        <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -577,6 +583,16 @@
       variability="fixed"
       initial="calculated">
       <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable
+      name="invalid_inputs"
+      valueReference="48"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="InvalidInputs" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Steering"
-  guid="{41bc7bf7-2834-2558-fb09-b68d15a13b46}"
+  guid="{41ad1e89-9356-ea7b-8e9a-b377bda4407f}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -71,6 +71,14 @@
       <BaseUnit s="-1" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Enumeration>
+        <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+        <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and other events of the FMU"/>
     <Category name="logStatusWarning" description="Messages returned with fmi2Warning"/>
@@ -1254,6 +1262,16 @@
       variability="fixed"
       initial="exact">
       <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable
+      name="invalid_inputs"
+      valueReference="118"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="InvalidInputs" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -36,8 +36,11 @@
 //! * Neither fmpy nor fmucontainer applies the `.ssv` bindings; the tests build fmpy's
 //!   `parameter_set` and the container's start values from the archive's own `.ssv` files.
 //! * fmpy's `simulate_ssp` starts every connector at 0.0 and reads no output before the first
-//!   step, so the robot would be given T_A = 0 K and refuse it: no wiring avoids that, the
-//!   tests run fmpy with its outputs read after initialization (what fmucontainer does).
+//!   step, so the robot would be given T_A = 0 K: no wiring avoids that. Every component of
+//!   the project's systems therefore has `invalid_inputs = hold` in its `.ssv`: the first step
+//!   runs on the inputs' start values (288 K, the heater's initial temperature), with a
+//!   logged warning, which is what a master that propagates the connections at
+//!   initialization (fmucontainer, the project's runner) gives.
 //! * The open loop's currents are system inputs; the profile travels in the archive as
 //!   `resources/currents.csv` and the masters feed it (fmpy: `input=` callables; the container:
 //!   fmpy's `input=` signal table). SSP 1.0 has no signal source of its own; a small source FMU
@@ -277,6 +280,16 @@ impl SystemSpec {
                 .push((component.into(), (*k).into(), (*v).into()));
         }
         self
+    }
+
+    /// `invalid_inputs = hold` for every component so far: a master that hands an input a
+    /// placeholder before the first step (fmpy's `simulate_ssp` sets every connector to 0.0)
+    /// gets that step run on the input's start value and a logged warning, not an error.
+    pub fn hold_invalid_inputs(self) -> Self {
+        let names: Vec<String> = self.components.iter().map(|c| c.name.clone()).collect();
+        names.iter().fold(self, |spec, c| {
+            spec.set(c, &[(crate::fmu::INVALID_INPUTS_NAME, HOLD)])
+        })
     }
 
     /// Add `resources/<name>` to the archive.
@@ -957,6 +970,9 @@ pub fn write_ssp(spec: &SystemSpec, fmu_dir: &Path, out_dir: &Path) -> Result<Pa
 // ---------------------------------------------------------------------------------------------
 // The project's systems.
 
+/// `invalid_inputs = hold`, as the `.ssv` writes it.
+const HOLD: &str = "2";
+
 /// The robot speed-driven at 2 m/s from its cold open equilibrium, as in Fig. 11.
 fn robot_speed_driven(spec: SystemSpec) -> SystemSpec {
     spec.set(
@@ -1031,7 +1047,7 @@ pub fn open_loop_fig11() -> SystemSpec {
         .expose("heater", &["T_A", "T_B", "P_el"])
         .record("robot", &["R_A", "R_B"])
         .file("currents.csv", fig11_currents_csv().into_bytes());
-    robot_speed_driven(spec)
+    robot_speed_driven(spec).hold_invalid_inputs()
 }
 
 /// Closed loop: controller → heater → robot → controller, following `waypoints`.
@@ -1074,7 +1090,7 @@ pub fn closed_loop(
         .iter()
         .map(|(k, v)| (k.as_str(), v.as_str()))
         .collect();
-    spec.set("controller", &refs)
+    spec.set("controller", &refs).hold_invalid_inputs()
 }
 
 /// The counter-clockwise square of side 16 m, one lap (about 35 s).

@@ -576,6 +576,86 @@ fn nan_and_invalid_values_are_rejected_by_name() {
 }
 
 #[test]
+fn invalid_inputs_hold_keeps_the_previous_value_with_a_warning() {
+    let policy = vr_of("invalid_inputs").unwrap();
+    let f = Fmu::new("hold");
+    // The default refuses a 0 K temperature: an error that changes nothing.
+    f.setup_init();
+    assert_eq!(f.set_real("T_A", 0.0), fmi2Error);
+    assert!(f.last().message.contains("T_A = 0"), "{:?}", f.last());
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    unsafe { assert_eq!(fmi2SetInteger(f.c, &policy, 1, &3), fmi2Error) };
+    assert!(
+        f.last().message.contains("1 = refuse, 2 = hold"),
+        "{:?}",
+        f.last()
+    );
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    unsafe { assert_eq!(fmi2SetInteger(f.c, &policy, 1, &2), fmi2OK) };
+    f.setup_init();
+    let warnings = |f: &Fmu| {
+        f.log
+            .borrow()
+            .iter()
+            .filter(|r| r.status == fmi2Warning)
+            .count()
+    };
+    // Refused by the model (a temperature must be > 0 K) and by the declared range (min 0).
+    for bad in [0.0, -1.0, f64::NAN] {
+        let before = warnings(&f);
+        assert_eq!(f.set_real("T_A", bad), fmi2Warning, "T_A = {bad}");
+        assert_eq!(
+            f.real("T_A"),
+            288.0,
+            "T_A = {bad} is held at the start value"
+        );
+        assert_eq!(warnings(&f), before + 1, "one warning per held value");
+        let m = f.last().message;
+        assert!(m.contains("T_A") && m.contains("keeps 288 K"), "{m}");
+    }
+    // A usable value is taken; a later unusable one keeps it.
+    assert_eq!(f.set_real("T_A", 330.0), fmi2OK);
+    assert_eq!(f.set_real("T_A", 0.0), fmi2Warning);
+    assert!(f.last().message.contains("keeps 330 K"), "{:?}", f.last());
+    assert_eq!(f.real("T_A"), 330.0);
+    // In one call: the usable values are taken, only the unusable one is held; parameters
+    // and states in the same call are set, and an unusable parameter is still an error.
+    let vrs = [
+        vr_of("T_A").unwrap(),
+        vr_of("T_B").unwrap(),
+        vr_of("xi").unwrap(),
+    ];
+    let vals = [f64::INFINITY, 301.0, 2.5];
+    assert_eq!(
+        unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr()) },
+        fmi2Warning
+    );
+    assert_eq!(
+        (f.real("T_A"), f.real("T_B"), f.real("xi")),
+        (330.0, 301.0, 2.5)
+    );
+    assert_eq!(f.set_real("xi", f64::NAN), fmi2Error);
+    unsafe { assert_eq!(fmi2Reset(f.c), fmi2OK) };
+    unsafe { assert_eq!(fmi2SetInteger(f.c, &policy, 1, &2), fmi2OK) };
+    // In Continuous-Time Mode the derivatives after a held value are those of the held inputs.
+    let reference = Fmu::new("reference");
+    for g in [&f, &reference] {
+        assert_eq!(g.set_real("T_B", 340.0), fmi2OK);
+        g.to_continuous();
+    }
+    let (_, dx_before) = f.derivatives();
+    assert_eq!(f.set_real("T_B", -3.0), fmi2Warning);
+    assert_eq!(f.set_real("tau_A", 0.25), fmi2OK);
+    assert_eq!(reference.set_real("tau_A", 0.25), fmi2OK);
+    let (s, dx) = f.derivatives();
+    let (s_ref, dx_ref) = reference.derivatives();
+    assert_eq!((s, s_ref), (fmi2OK, fmi2OK));
+    assert_eq!(dx, dx_ref, "held T_B = 340 K, then tau_A taken");
+    assert_ne!(dx, dx_before, "tau_A was taken");
+    assert_eq!(f.real("T_B"), 340.0);
+}
+
+#[test]
 fn parameters_only_before_initialization_ends_and_states_keep_their_start() {
     let f = Fmu::new("par");
     let x0 = default_robot().default_state().unwrap();

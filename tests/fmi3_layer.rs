@@ -1098,3 +1098,44 @@ fn a_model_stop_is_terminate_simulation_not_discard() {
         }
     }
 }
+
+#[test]
+fn invalid_inputs_hold_is_an_fmi3_warning_that_keeps_the_value() {
+    let s = steering3(true);
+    let c = s.c;
+    let (policy, t_a, x_g) = (
+        vr::<SteeringFmu>("invalid_inputs"),
+        vr::<SteeringFmu>("T_A"),
+        vr::<SteeringFmu>("x_G"),
+    );
+    let get = |vr: u32| {
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { s3::fmi3GetFloat64(c, &vr, 1, &mut v, 1) }, fmi3OK);
+        v
+    };
+    unsafe {
+        assert_eq!(s3::fmi3SetDebugLogging(c, 1, 0, null()), fmi3OK);
+        assert_eq!(s3::fmi3SetInt64(c, &policy, 1, &2, 1), fmi3OK);
+        assert_eq!(
+            s3::fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 1, 10.0),
+            fmi3OK
+        );
+        let before = get(t_a);
+        assert!(before > 0.0);
+        // A placeholder 0 K beside a usable position: the position is taken, T_A held.
+        let vrs = [t_a, x_g];
+        assert_eq!(
+            s3::fmi3SetFloat64(c, vrs.as_ptr(), 2, [0.0, 3.5].as_ptr(), 2),
+            fmi3Warning
+        );
+        assert_eq!((get(t_a), get(x_g)), (before, 3.5));
+        assert!(
+            logged(&s.log, &format!("T_A keeps {before} K")),
+            "{:?}",
+            s.log.borrow()
+        );
+        assert_eq!(s3::fmi3SetFloat64(c, &t_a, 1, &300.0, 1), fmi3OK);
+        assert_eq!(get(t_a), 300.0);
+        assert_eq!(s3::fmi3ExitInitializationMode(c), fmi3OK);
+    }
+}

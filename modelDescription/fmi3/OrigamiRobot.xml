@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="OrigamiRobot"
-  instantiationToken="{6eb6995a-fefe-c805-eb0c-e5b7848f7d11}"
+  instantiationToken="{c76b7933-447a-0518-522c-a0350bf3483d}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -110,6 +110,10 @@
       <Item name="warn" value="2" description="A warning, once per run and wheel, the first time its normal force is negative"/>
       <Item name="stop" value="3" description="The run ends where a normal force crosses zero (fmi2Discard in Co-Simulation, terminateSimulation in Model Exchange)"/>
     </EnumerationType>
+    <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and other events of the FMU"/>
@@ -122,7 +126,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="96"
+      valueReference="97"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"
@@ -993,16 +997,25 @@
       initial="exact"
       declaredType="LiftOff"
       start="2"/>
+    <Enumeration
+      name="invalid_inputs"
+      valueReference="96"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      declaredType="InvalidInputs"
+      start="1"/>
     <Float64
       name="eventIndicator.N_A"
-      valueReference="97"
+      valueReference="98"
       description="Event indicator: Normal force on wheel A [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator.N_B"
-      valueReference="98"
+      valueReference="99"
       description="Event indicator: Normal force on wheel B [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
@@ -1109,7 +1122,7 @@
     <InitialUnknown valueReference="92"/>
     <InitialUnknown valueReference="93"/>
     <InitialUnknown valueReference="94"/>
-    <EventIndicator valueReference="97"/>
     <EventIndicator valueReference="98"/>
+    <EventIndicator valueReference="99"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="SmaHeater"
-  instantiationToken="{4fdf9ba7-0d10-6c26-8ceb-d27686040103}"
+  instantiationToken="{068045da-b330-74ec-b940-74f569a12ea0}"
   description="Thermal plant of the SMA springs of the origami-wheel robot: Joule heating, convection and the thermomechanical heat of the Falk springs"
   author="The origami_robot developers"
   version="0.1.0"
@@ -99,6 +99,10 @@
       <Item name="series" value="1" description="One current flows through the springs of a wheel in turn"/>
       <Item name="parallel" value="2" description="The springs of a wheel share the current"/>
     </EnumerationType>
+    <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and other events of the FMU"/>
@@ -111,7 +115,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="48"
+      valueReference="49"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"/>
@@ -551,6 +555,15 @@
       initial="calculated"
       unit="K"
       displayUnit="degC"/>
+    <Enumeration
+      name="invalid_inputs"
+      valueReference="48"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      declaredType="InvalidInputs"
+      start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies="8" dependenciesKind="constant"/>

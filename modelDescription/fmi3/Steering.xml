@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Steering"
-  instantiationToken="{d7c53203-f50b-e392-c86c-0fc85026b706}"
+  instantiationToken="{fe12ffe8-f472-4375-3c7e-830f68fed902}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -76,6 +76,12 @@
       <BaseUnit s="-1" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+    </EnumerationType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and other events of the FMU"/>
     <Category name="logStatusWarning" description="Messages returned with fmi3Warning"/>
@@ -87,7 +93,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="118"
+      valueReference="119"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"
@@ -633,6 +639,15 @@
       start="0.0 16.0 16.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="32"/>
     </Float64>
+    <Enumeration
+      name="invalid_inputs"
+      valueReference="118"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      declaredType="InvalidInputs"
+      start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5"/>

@@ -8,6 +8,7 @@ pub(crate) mod fmu_state;
 pub mod functions;
 pub(crate) mod guard;
 pub mod guid;
+mod inputs;
 pub(crate) mod instance;
 pub(crate) mod ops;
 mod state;

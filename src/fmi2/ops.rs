@@ -1,6 +1,7 @@
 //! What each common and Model Exchange function does to an instance, in plain Rust (slices,
 //! no raw pointers), for any model.
 use super::fmu_state::FmuState;
+use super::inputs::value_problem;
 use super::instance::{FmiResult, Instance, Interface, Problem};
 use super::state::*;
 use super::types::*;
@@ -41,15 +42,6 @@ fn finite_out<M: FmuModel>(v: &Variable<M>, value: f64) -> Result<f64, Problem> 
             "{} = {value} is not finite at this point",
             v.name
         )))
-    }
-}
-
-fn bounds_text<M: FmuModel>(v: &Variable<M>) -> String {
-    match (v.min, v.max) {
-        (Some(a), Some(b)) => format!("{a} .. {b}"),
-        (Some(a), None) => format!(">= {a}"),
-        (None, Some(b)) => format!("<= {b}"),
-        (None, None) => "any finite value".into(),
     }
 }
 
@@ -162,6 +154,7 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
         // Check everything first, so that a refused call changes nothing.
+        let hold = self.holds_invalid_inputs();
         let mut only_inputs = true;
         for (&vr, &value) in vrs.iter().zip(values.iter()) {
             let v = lookup::<M>(vr)?;
@@ -195,19 +188,11 @@ impl<M: FmuModel> Instance<M> {
                     }
                 )));
             }
-            if !value.is_finite() {
-                return Err(Problem::error(format!(
-                    "{} = {value} is not a finite number",
-                    v.name
-                )));
-            }
-            if !v.in_bounds(value) {
-                return Err(Problem::error(format!(
-                    "{} = {value} is outside its physical range ({} {})",
-                    v.name,
-                    bounds_text(v),
-                    v.unit
-                )));
+            // With invalid_inputs = hold, an input's value is judged when it is taken.
+            if !(hold && matches!(v.access, Access::Input(_))) {
+                if let Some(problem) = value_problem(v, value) {
+                    return Err(Problem::error(problem));
+                }
             }
         }
         if only_inputs {
@@ -224,10 +209,13 @@ impl<M: FmuModel> Instance<M> {
                 _ => unreachable!("filtered above"),
             }
         }
+        let mut status = fmi2Status::fmi2OK;
+        if !same_bits(&self.u_new, &self.u) {
+            status = self.accept_inputs(vrs, values)?;
+        }
         let u_changed = !same_bits(&self.u_new, &self.u);
         let x_changed = !same_bits(&self.x_new, &self.x);
         if u_changed {
-            M::check_inputs(&self.u_new)?;
             std::mem::swap(&mut self.u, &mut self.u_new);
         }
         if x_changed {
@@ -241,31 +229,7 @@ impl<M: FmuModel> Instance<M> {
         if params_changed || x_changed || u_changed {
             self.invalidate();
         }
-        OK
-    }
-
-    /// The hot path of a master's every evaluation: checked inputs only (no parameter or
-    /// state among them); the cache stays when the values are the same bits.
-    fn set_inputs(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
-        let input = |vr: u32| match M::info().variables[vr as usize].access {
-            Access::Input(i) => i,
-            _ => unreachable!("only inputs here"),
-        };
-        let same = vrs
-            .iter()
-            .zip(values)
-            .all(|(&vr, v)| self.u[input(vr)].to_bits() == v.to_bits());
-        if same {
-            return OK;
-        }
-        self.u_new.copy_from_slice(&self.u);
-        for (&vr, &value) in vrs.iter().zip(values) {
-            self.u_new[input(vr)] = value;
-        }
-        M::check_inputs(&self.u_new)?;
-        std::mem::swap(&mut self.u, &mut self.u_new);
-        self.invalidate();
-        OK
+        Ok(status)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult {

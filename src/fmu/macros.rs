@@ -37,3 +37,25 @@ macro_rules! table_param {
         )
     };
 }
+
+/// `table_invalid_inputs!(Params, field.path)`: the `invalid_inputs` parameter
+/// ([`crate::fmu::InvalidInputs`]) of an FMU whose parameters keep it at `field.path`.
+#[macro_export]
+macro_rules! table_invalid_inputs {
+    ($params:ty, $($field:ident).+) => {
+        $crate::fmu::Variable::new(
+            $crate::fmu::INVALID_INPUTS_NAME,
+            "",
+            $crate::fmu::INVALID_INPUTS_DESCRIPTION,
+            $crate::fmu::Access::Integer {
+                get: |p: &$params| p.$($field).+ as i32,
+                set: |p: &mut $params, v: i32| {
+                    p.$($field).+ = $crate::fmu::InvalidInputs::from_int(v)
+                        .ok_or($crate::fmu::INVALID_INPUTS_CODES)?;
+                    Ok(())
+                },
+                enumeration: Some("InvalidInputs"),
+            },
+        )
+    };
+}

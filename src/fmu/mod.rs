@@ -2,10 +2,15 @@
 //! types of the one variable table, the Jacobian structure and the generated documentation.
 mod docs;
 mod macros;
+mod policy;
 mod structure;
 mod table;
 
 pub use self::docs::{documentation_html, variables_markdown};
+pub use self::policy::{
+    InvalidInputs, WithPolicy, INVALID_INPUTS_CODES, INVALID_INPUTS_DESCRIPTION,
+    INVALID_INPUTS_NAME, INVALID_INPUTS_TYPE,
+};
 pub use self::structure::{dependencies, DependencyTable};
 pub use self::table::{
     real_text, unit, Access, ArrayGroup, At, Causality, DefaultExperiment, Defaults, Enumeration,

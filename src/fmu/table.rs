@@ -44,6 +44,10 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// Refuse physically meaningless inputs (NaN, a temperature <= 0 K, ...), naming one.
     fn check_inputs(u: &[f64]) -> Result<(), ModelError>;
 
+    /// What the FMU does with an input value that the declared range or
+    /// [`FmuModel::check_inputs`] refuses (the `invalid_inputs` parameter of its table).
+    fn invalid_inputs(p: &Self::Params) -> super::InvalidInputs;
+
     /// dx/dt at a point. `ModelError::OutOfDomain` asks the integrator for a smaller step.
     fn derivatives(&self, at: &At, dx: &mut [f64]) -> Result<Self::Derived, ModelError>;
 

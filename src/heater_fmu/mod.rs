@@ -3,7 +3,7 @@
 //! their rates (its outputs `L1_A`, `L1_A_dot`, ...) and its forward speed; the heater returns
 //! the SMA temperatures the robot takes as inputs.
 use crate::fmu::{unit, Access, At, DefaultExperiment, Enumeration, FmuModel, ModelInfo};
-use crate::fmu::{StructureSample, Unit, Variable};
+use crate::fmu::{InvalidInputs, StructureSample, Unit, Variable, WithPolicy, INVALID_INPUTS_TYPE};
 use crate::heater::{Heater, HeaterInputs, HeaterOutputs, HeaterParams, Wiring, NX};
 use crate::model::params_check::{all_finite, temperature_input};
 use crate::model::ModelError;
@@ -48,8 +48,13 @@ macro_rules! output {
     ($($t:tt)*) => { $crate::table_output!(HeaterOutputs, DualPoint, $($t)*) };
 }
 
+/// The FMU's parameters: the heater's and the FMU's own `invalid_inputs`.
+pub type FmuParams = WithPolicy<HeaterParams>;
+
 macro_rules! param {
-    ($($t:tt)*) => { $crate::table_param!(HeaterParams, $($t)*).min(0.0) };
+    ($name:literal, $unit:literal, $desc:literal, $($field:ident).+) => {
+        $crate::table_param!(FmuParams, $name, $unit, $desc, model.$($field).+).min(0.0)
+    };
 }
 
 const fn input(name: &'static str, i: usize, unit: &'static str, description: &'static str) -> V {
@@ -92,11 +97,14 @@ pub const WIRINGS: &[(i32, &str, &str)] = &[
     ),
 ];
 
-pub static ENUMERATIONS: &[Enumeration] = &[Enumeration {
-    name: "Wiring",
-    description: "Electrical connection of the SMA springs of one wheel",
-    items: WIRINGS,
-}];
+pub static ENUMERATIONS: &[Enumeration] = &[
+    Enumeration {
+        name: "Wiring",
+        description: "Electrical connection of the SMA springs of one wheel",
+        items: WIRINGS,
+    },
+    INVALID_INPUTS_TYPE,
+];
 
 /// All variables; the value reference of a variable is its position in this table.
 pub static VARIABLES: &[V] = &[
@@ -249,9 +257,9 @@ pub static VARIABLES: &[V] = &[
         "",
         "Electrical connection of the springs of one wheel",
         Access::Integer {
-            get: |p: &HeaterParams| p.wiring as i32,
-            set: |p: &mut HeaterParams, v: i32| {
-                p.wiring = Wiring::from_int(v).ok_or("1 = series, 2 = parallel")?;
+            get: |p: &FmuParams| p.model.wiring as i32,
+            set: |p: &mut FmuParams, v: i32| {
+                p.model.wiring = Wiring::from_int(v).ok_or("1 = series, 2 = parallel")?;
                 Ok(())
             },
             enumeration: Some("Wiring"),
@@ -364,6 +372,8 @@ pub static VARIABLES: &[V] = &[
         "Austenite temperature of the Falk law",
         Access::Calculated(|f: &HeaterFmu| f.heater.t_austenite()),
     ),
+    // Appended last, so earlier value references stay.
+    crate::table_invalid_inputs!(FmuParams, invalid_inputs),
 ];
 
 include!(concat!(env!("OUT_DIR"), "/guid_SmaHeater.rs"));
@@ -402,7 +412,7 @@ static INFO: ModelInfo<HeaterFmu> = ModelInfo {
 };
 
 impl FmuModel for HeaterFmu {
-    type Params = HeaterParams;
+    type Params = FmuParams;
     type Derived = HeaterOutputs;
     type Outputs = HeaterOutputs;
     type DualPoint = DualPoint;
@@ -412,10 +422,14 @@ impl FmuModel for HeaterFmu {
         &INFO
     }
 
-    fn build(p: &HeaterParams) -> Result<Self, ModelError> {
+    fn build(p: &FmuParams) -> Result<Self, ModelError> {
         Ok(HeaterFmu {
-            heater: Heater::new(*p)?,
+            heater: Heater::new(p.model)?,
         })
+    }
+
+    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
+        p.invalid_inputs
     }
 
     fn start_state(&self, x: &mut [f64]) -> Result<(), ModelError> {
@@ -495,13 +509,16 @@ impl FmuModel for HeaterFmu {
         }
         Ok(vec![
             StructureSample {
-                params: HeaterParams::default(),
+                params: FmuParams::default(),
                 points: points.clone(),
             },
             StructureSample {
-                params: HeaterParams {
-                    wiring: Wiring::Parallel,
-                    ..HeaterParams::default()
+                params: FmuParams {
+                    model: HeaterParams {
+                        wiring: Wiring::Parallel,
+                        ..HeaterParams::default()
+                    },
+                    ..FmuParams::default()
                 },
                 points,
             },

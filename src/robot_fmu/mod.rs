@@ -2,7 +2,9 @@
 //! [`crate::model`], with the one variable table in [`variables`].
 pub mod variables;
 
-use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, Reaction, StructureSample};
+use crate::fmu::{
+    At, DefaultExperiment, FmuModel, InvalidInputs, ModelInfo, Reaction, StructureSample,
+};
 use crate::model::params_check::temperature_input;
 use crate::model::{
     idx, ContactForces, Derived, Inputs, Lagrange8, ModelError, Outputs, Real, Robot, RobotParams,
@@ -37,11 +39,13 @@ impl LiftOff {
     }
 }
 
-/// The FMU's parameters: the physics and how the FMU treats a loss of contact.
+/// The FMU's parameters: the physics, how the FMU treats a loss of contact and inputs it
+/// cannot use.
 #[derive(Clone, Copy, PartialEq, Debug, Default)]
 pub struct FmuParams {
     pub physics: RobotParams,
     pub lift_off: LiftOff,
+    pub invalid_inputs: InvalidInputs,
 }
 
 /// The robot model as an FMU model.
@@ -288,6 +292,10 @@ impl FmuModel for RobotFmu {
         for (i, v) in u.iter_mut().enumerate() {
             *v = *input_ref(&d, i);
         }
+    }
+
+    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
+        p.invalid_inputs
     }
 
     fn check_inputs(u: &[f64]) -> Result<(), ModelError> {

@@ -4,7 +4,7 @@
 //! the documentation. Start values are never written here: they are read from
 //! [`crate::model::RobotParams::default`], [`Robot::default_state`] and [`Inputs::default`].
 use super::{contact_dual, DualPoint, FmuParams, LiftOff, RobotFmu};
-use crate::fmu::{unit, Access, Enumeration, Unit, Variable};
+use crate::fmu::{unit, Access, Enumeration, Unit, Variable, INVALID_INPUTS_TYPE};
 use crate::model::{idx, DriveMode, Outputs, Real, Robot};
 
 type V = Variable<RobotFmu>;
@@ -54,6 +54,7 @@ pub static ENUMERATIONS: &[Enumeration] = &[
         description: "What the FMU does when the floor would have to pull a wheel down",
         items: LIFT_OFF,
     },
+    INVALID_INPUTS_TYPE,
 ];
 
 pub static UNITS: &[Unit] = &[
@@ -610,4 +611,5 @@ pub static VARIABLES: &[V] = &[
             enumeration: Some("LiftOff"),
         },
     ),
+    crate::table_invalid_inputs!(FmuParams, invalid_inputs),
 ];

@@ -5,7 +5,8 @@
 //! the currents are held (piecewise constant).
 mod variables;
 
-use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, StructureSample};
+use crate::fmu::WithPolicy;
+use crate::fmu::{At, DefaultExperiment, FmuModel, InvalidInputs, ModelInfo, StructureSample};
 use crate::model::params_check::{all_finite, temperature_input};
 use crate::model::ModelError;
 use crate::steering::{
@@ -44,6 +45,9 @@ pub mod disc {
     /// Number of discrete states.
     pub const ND: usize = STATE + 28;
 }
+
+/// The FMU's parameters: the controller's and the FMU's own `invalid_inputs`.
+pub type FmuParams = WithPolicy<SteeringParams>;
 
 /// The controller as an FMU model.
 #[derive(Clone, Copy)]
@@ -217,7 +221,7 @@ static INFO: ModelInfo<SteeringFmu> = ModelInfo {
 };
 
 impl FmuModel for SteeringFmu {
-    type Params = SteeringParams;
+    type Params = FmuParams;
     type Derived = ();
     type Outputs = ();
     type DualPoint = ();
@@ -227,10 +231,14 @@ impl FmuModel for SteeringFmu {
         &INFO
     }
 
-    fn build(p: &SteeringParams) -> Result<Self, ModelError> {
+    fn build(p: &FmuParams) -> Result<Self, ModelError> {
         Ok(SteeringFmu {
-            steering: Steering::new(*p)?,
+            steering: Steering::new(p.model)?,
         })
+    }
+
+    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
+        p.invalid_inputs
     }
 
     fn start_state(&self, _x: &mut [f64]) -> Result<(), ModelError> {

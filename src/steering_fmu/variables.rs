@@ -1,8 +1,8 @@
 //! The one variable table of the steering controller FMU.
-use super::{disc, SteeringFmu};
-use crate::fmu::{unit, Access, ArrayGroup, Enumeration, Unit, Variable};
+use super::{disc, FmuParams, SteeringFmu};
+use crate::fmu::{unit, Access, ArrayGroup, Enumeration, Unit, Variable, INVALID_INPUTS_TYPE};
 use crate::model::Real;
-use crate::steering::{SteeringParams, N_WP_MAX};
+use crate::steering::N_WP_MAX;
 
 type V = Variable<SteeringFmu>;
 
@@ -23,7 +23,7 @@ pub static UNITS: &[Unit] = &[
     unit("rad/s", [0, 0, -1, 0, 0, 1]),
 ];
 
-pub static ENUMERATIONS: &[Enumeration] = &[];
+pub static ENUMERATIONS: &[Enumeration] = &[INVALID_INPUTS_TYPE];
 
 /// Value reference of `x_wp[1]`, the first waypoint entry (after the other variables).
 pub const FIRST_WAYPOINT: usize = 54;
@@ -56,13 +56,15 @@ const fn held(name: &'static str, i: usize, unit: &'static str, description: &'s
 }
 
 macro_rules! param {
-    ($($t:tt)*) => { $crate::table_param!(SteeringParams, $($t)*).min(0.0) };
+    ($name:literal, $unit:literal, $desc:literal, $($field:ident).+) => {
+        $crate::table_param!(FmuParams, $name, $unit, $desc, model.$($field).+).min(0.0)
+    };
 }
 
 /// The table: the given variables, then the waypoint coordinates `x_wp[k]`, `y_wp[k]` (k
-/// from 1, the structured naming of arrays).
+/// from 1, the structured naming of arrays), then the variables appended after them.
 macro_rules! with_waypoints {
-    ([$($head:expr),* $(,)?] $($i:literal => $k:literal),* $(,)?) => {
+    ([$($head:expr),* $(,)?] $($i:literal => $k:literal),* ; [$($tail:expr),* $(,)?]) => {
         &[
             $($head,)*
             $(
@@ -71,8 +73,8 @@ macro_rules! with_waypoints {
                     "m",
                     concat!("x of waypoint ", $k, " (of G, floor frame)"),
                     Access::Param {
-                        get: |p: &SteeringParams| p.x_wp[$i],
-                        set: |p: &mut SteeringParams, v: Real| p.x_wp[$i] = v,
+                        get: |p: &FmuParams| p.model.x_wp[$i],
+                        set: |p: &mut FmuParams, v: Real| p.model.x_wp[$i] = v,
                     },
                 ),
                 V::new(
@@ -80,11 +82,12 @@ macro_rules! with_waypoints {
                     "m",
                     concat!("y of waypoint ", $k, " (of G, floor frame)"),
                     Access::Param {
-                        get: |p: &SteeringParams| p.y_wp[$i],
-                        set: |p: &mut SteeringParams, v: Real| p.y_wp[$i] = v,
+                        get: |p: &FmuParams| p.model.y_wp[$i],
+                        set: |p: &mut FmuParams, v: Real| p.model.y_wp[$i] = v,
                     },
                 ),
             )*
+            $($tail,)*
         ]
     };
 }
@@ -161,10 +164,10 @@ pub static VARIABLES: &[V] = with_waypoints!([
         "",
         "Number of waypoints in use (1 .. 32)",
         Access::Integer {
-            get: |p: &SteeringParams| p.n_wp as i32,
-            set: |p: &mut SteeringParams, v: i32| {
+            get: |p: &FmuParams| p.model.n_wp as i32,
+            set: |p: &mut FmuParams, v: i32| {
                 if (1..=N_WP_MAX as i32).contains(&v) {
-                    p.n_wp = v as usize;
+                    p.model.n_wp = v as usize;
                     Ok(())
                 } else {
                     Err(format!("must be in 1 .. {N_WP_MAX}"))
@@ -298,5 +301,7 @@ pub static VARIABLES: &[V] = with_waypoints!([
     8 => "9", 9 => "10", 10 => "11", 11 => "12", 12 => "13", 13 => "14", 14 => "15",
     15 => "16", 16 => "17", 17 => "18", 18 => "19", 19 => "20", 20 => "21", 21 => "22",
     22 => "23", 23 => "24", 24 => "25", 25 => "26", 26 => "27", 27 => "28", 28 => "29",
-    29 => "30", 30 => "31", 31 => "32",
+    29 => "30", 30 => "31", 31 => "32";
+    // Appended after the waypoints, so earlier value references stay.
+    [crate::table_invalid_inputs!(FmuParams, invalid_inputs)]
 );

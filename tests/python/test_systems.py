@@ -11,14 +11,14 @@ fmpy `simulate_ssp`:
   * sets parameters only from its `parameter_set=` argument, never from the SSD's
     ParameterBindings: `parameter_set()` below builds it from the archive's own .ssv files;
   * starts every connector at 0.0 and applies the connections only after all components have
-    stepped (Jacobi). During the first step every connected input therefore sees 0.0: the
-    robot refuses T_A = 0 K in fmi2SetReal (fmi2Error), and fmpy raises
-    (`test_fmpy_unpatched_feeds_0_K_to_the_robot`). No wiring avoids it: fmpy never reads an
-    output before the first doStep, and it ignores the SSD's LinearTransformation offsets. The
-    runs here use `fmpy_reading_initial_outputs()`, which changes exactly that in fmpy's own
-    loop: after each component's initialization its outputs are read into their connectors,
-    and before the first doStep the connections are applied once. Everything else is fmpy's
-    code;
+    stepped (Jacobi). During the first step every connected input therefore sees 0.0, a 0 K
+    temperature for the robot and the controller. No wiring avoids it: fmpy never reads an
+    output before the first doStep, and it ignores the SSD's LinearTransformation offsets.
+    The archives set `invalid_inputs = hold` on every component (its `.ssv`), so the FMUs
+    keep the inputs' start values for that step and log a warning; the runs are then the
+    same, bit for bit, as those of a master that propagates the connections before the first
+    step (`test_fmpy_runs_the_archives_because_the_components_hold_placeholders`). With the
+    FMUs' default `invalid_inputs = refuse`, fmpy raises on the robot's fmi2SetReal;
   * feeds the SSD's system *input* connectors from `input={name: f(time)}`: the value is set on
     the system connector before each step and reaches the component through the connection
     after the step, i.e. one step late; the open loop passes f(t + h) so that the heater sees
@@ -43,9 +43,10 @@ fmucontainer (CLI: `fmucontainer -container SYS.ssp[:STEP] [-fmu-directory DIR] 
     the values its inputs get from the loop"), i.e. the heater starts from its own input start
     values (I = 0, v = 0, L1 = L1_0); after fmi2ExitInitializationMode every output is read,
     and the first step's inputs are those values. So the robot gets the heater's initial
-    288 K, never 0 K. This is also what the patched fmpy does, and with communication steps
-    that are binary fractions (1/32, 1/128, 1/512 s: fmpy's `time += h` then equals the
-    container's `k * h` exactly) the two masters give identical closed-loop runs.
+    288 K, never 0 K. This is also what fmpy's first step gives with the held start values
+    (288 K), and with communication steps that are binary fractions (1/32, 1/128, 1/512 s:
+    fmpy's `time += h` then equals the container's `k * h` exactly) the two masters give
+    identical closed-loop runs.
 
 Communication steps: with decimal steps (0.05, 0.01, 0.002 s) the masters' times differ by
 ulps (fmpy accumulates `time += h`, the container computes `k * h`); the closed loop (relay
@@ -69,7 +70,6 @@ step earlier changes the rest of the run).
 Every run the tests check is written to target/systems/runs/<system>-<master>-<h>.csv.
 """
 
-import contextlib
 import functools
 import io
 import json
@@ -144,42 +144,6 @@ def parameter_set(name: str):
     return ParameterSet(parameters=params)
 
 
-@contextlib.contextmanager
-def fmpy_reading_initial_outputs():
-    """fmpy 0.3.32's simulate_ssp, except that the outputs of every component are read after
-    its initialization and the connections applied once before the first step (instead of
-    every connector starting at 0.0). Module docstring: why."""
-    import fmpy.ssp.simulation as sim
-
-    original = sim.instantiate_fmu, sim.do_step, sim.get_connections
-    state = {"connections": None, "pending": True}
-
-    def get_connections(system, connectors=None):
-        connections = original[2](system, connectors)
-        if connectors is None:  # the top-level call in simulate_ssp
-            state["connections"] = connections
-        return connections
-
-    def instantiate_fmu(component, *args, **kwargs):
-        original[0](component, *args, **kwargs)
-        for connector in component.connectors:
-            if connector.kind == "output":
-                connector.value = sim.get_value(component, connector.name)
-
-    def do_step(component, time, step_size):
-        if state["pending"]:
-            state["pending"] = False
-            for start, end in state["connections"]:
-                end.value = start.value
-        original[1](component, time, step_size)
-
-    sim.instantiate_fmu, sim.do_step, sim.get_connections = instantiate_fmu, do_step, get_connections
-    try:
-        yield sim.simulate_ssp
-    finally:
-        sim.instantiate_fmu, sim.do_step, sim.get_connections = original
-
-
 def container_fmu(name: str, h: float, work: Path) -> Path:
     """The container FMU of system `name` with internal step h, its start values from the
     archive's .ssv (fmucontainer's SSP reader ignores ParameterBindings)."""
@@ -221,6 +185,7 @@ WALL = {}
 def run(name: str, master: str, h: float) -> dict:
     """One run: {signal: values at t_k = k h, k = 1..N}, plus 'time'."""
     from fmpy import simulate_fmu
+    from fmpy.ssp.simulation import simulate_ssp
 
     stop = stop_time(name)
     n = int(round(stop / h))
@@ -234,9 +199,8 @@ def run(name: str, master: str, h: float) -> dict:
             # One step ahead: fmpy delivers a system input to the component one step late.
             inputs = {s: (lambda t, s=s: float(np.interp(t + h, prof["time"], prof[s]))) for s in ("I_A", "I_B")}
         t0 = time.perf_counter()
-        with fmpy_reading_initial_outputs() as simulate_ssp:
-            r = simulate_ssp(str(ssp_path(name)), stop_time=stop, step_size=h,
-                             parameter_set=parameter_set(name), input=inputs)
+        r = simulate_ssp(str(ssp_path(name)), stop_time=stop, step_size=h,
+                         parameter_set=parameter_set(name), input=inputs)
         WALL[(name, master, h)] = time.perf_counter() - t0
         assert len(r) >= n
         out = {c: np.asarray(r[c][:n], dtype=float) for c in r.dtype.names if c != "time"}
@@ -339,20 +303,80 @@ def test_fmucontainer_cli_builds_the_ssp(tmp_path):
     assert exposed == declared
 
 
-def test_fmpy_unpatched_feeds_0_K_to_the_robot(tmp_path):
-    """Why `fmpy_reading_initial_outputs` exists: fmpy as released starts every connector at
-    0.0, so the robot is given T_A = 0 K in the first step and refuses it."""
+def with_policy(pset, component: str, code: int):
+    """A copy of fmpy's parameter set with `component.invalid_inputs = code`."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    name = f"{component}.invalid_inputs"
+    params = [p for p in pset.parameters if p.name != name]
+    params.append(Parameter(name=name, type="Integer", value=str(code)))
+    return ParameterSet(parameters=params)
+
+
+def test_fmpy_runs_the_archives_because_the_components_hold_placeholders(tmp_path, capsys):
+    """fmpy as released hands every connected input 0.0 for the first step. With the FMUs'
+    default `invalid_inputs = refuse` the robot refuses T_A = 0 K and fmpy raises; with the
+    archive's `hold` each placeholder temperature is logged once and its start value kept,
+    and the run equals a master that propagates the connections before the first step: the
+    container, bit for bit (test_masters_agree), and fmpy itself when the connections are
+    applied once by hand before the first step (below)."""
     import tempfile
 
     import fmpy.ssp.simulation as sim
 
+    name, h = "ClosedLoopSquare", 1 / 32
+    pset = parameter_set(name)
+    assert {p.name: p.value for p in pset.parameters if p.name.endswith(".invalid_inputs")} == {
+        "heater.invalid_inputs": "2", "robot.invalid_inputs": "2", "controller.invalid_inputs": "2"}
     saved, tempfile.tempdir = tempfile.tempdir, str(tmp_path)  # fmpy leaves its unzipped files
     try:
         with pytest.raises(Exception, match="fmi2SetReal"):
-            sim.simulate_ssp(str(ssp_path("ClosedLoopSquare")), stop_time=0.1, step_size=1 / 32,
-                             parameter_set=parameter_set("ClosedLoopSquare"))
+            sim.simulate_ssp(str(ssp_path(name)), stop_time=0.1, step_size=h,
+                             parameter_set=with_policy(pset, "robot", 1))
+        capsys.readouterr()
+        held = sim.simulate_ssp(str(ssp_path(name)), stop_time=2.0, step_size=h, parameter_set=pset)
+        log = capsys.readouterr().out
+        # fmpy's own loop, with every output read after initialization and the connections
+        # applied once before the first step: no input ever sees a placeholder.
+        original = sim.instantiate_fmu, sim.do_step
+        connections = sim.get_connections(sim.read_ssd(str(ssp_path(name))).system)
+        pending = []
+
+        def instantiate_fmu(component, *args, **kwargs):
+            original[0](component, *args, **kwargs)
+            for connector in component.connectors:
+                if connector.kind == "output":
+                    connector.value = sim.get_value(component, connector.name)
+            pending.append(component)
+
+        def do_step(component, t, step):
+            if pending:
+                by_path = {c.path: c for comp in pending for c in comp.connectors}
+                for start, end in connections:
+                    if start.parent.parent is not None and end.parent.parent is not None:
+                        by_path[f"{end.parent.name}.{end.name}"].value = \
+                            by_path[f"{start.parent.name}.{start.name}"].value
+                pending.clear()
+            original[1](component, t, step)
+
+        sim.instantiate_fmu, sim.do_step = instantiate_fmu, do_step
+        try:
+            propagated = sim.simulate_ssp(str(ssp_path(name)), stop_time=2.0, step_size=h,
+                                          parameter_set=pset)
+        finally:
+            sim.instantiate_fmu, sim.do_step = original
+        log_propagated = capsys.readouterr().out
     finally:
         tempfile.tempdir = saved
+    # Robot and controller each hold T_A and T_B once; the heater is given nothing unusable.
+    holds = [line for line in log.splitlines() if "invalid_inputs = hold" in line]
+    assert len(holds) == 4, log
+    assert sum("T_A keeps 288 K" in line for line in holds) == 2
+    assert sum("T_B keeps 288 K" in line for line in holds) == 2
+    assert "invalid_inputs = hold" not in log_propagated
+    for c in SIGNALS + ("I_A", "I_B"):
+        np.testing.assert_array_equal(held[c], propagated[c], err_msg=c)
+    assert np.ptp(held["Phi"]) > 0 or np.ptp(held["x_G"]) > 1.0, "the robot moved"
 
 
 # ---------------------------------------------------------------------------------------------
