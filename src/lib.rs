@@ -2,8 +2,8 @@
 //! Rust model ([`model`]) and as FMUs: the model trait and variable-table types
 //! ([`fmu`]), the FMI 2.0 layer over them ([`fmi2`]) and the FMI 3.0 layer ([`fmi3`]), the robot's table and trait
 //! implementation ([`robot_fmu`]), packaging and the integrators and scenario files used by
-//! the masters. The SMA heater ([`heater`]) and the steering controller ([`steering`]) are
-//! the other models of the coupled system. The shared libraries themselves are the crates
+//! the masters. The SMA heater ([`heater`]), the steering controller ([`steering`]) and the
+//! soil patches ([`terrain`]) are the other models of the coupled system. The shared libraries themselves are the crates
 //! under `fmus/`.
 pub mod fmi2;
 pub mod fmi3;
@@ -20,6 +20,7 @@ pub mod robot_fmu;
 pub mod ssp;
 pub mod steering;
 pub mod steering_fmu;
+pub mod terrain;
 
 /// The C types crate, for the code [`fmi2_functions!`] generates in the FMU crates.
 pub use libc;

@@ -121,7 +121,7 @@ pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Res
         .map(|_| sc.patches.clone())
         .unwrap_or_default();
     let always = sc.forcing.is_some_and(|f| f.place == Where::Always);
-    let on = |x: f64, y: f64| always || patches.iter().any(|p| p.contains(x, y));
+    let on = |x: f64, y: f64| always || origami_robot::terrain::on_patch(&patches, x, y);
     let rows = (0..tr.rows.len())
         .map(|k| Row {
             t: tr.rows[k][0],

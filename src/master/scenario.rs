@@ -24,6 +24,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::signal::{Analytic, Signal};
+use crate::terrain::SoilForcing;
 
 fn default_rtol() -> f64 {
     1e-8
@@ -150,7 +151,20 @@ impl Forcing {
         300.0
     }
 
-    /// The force on wheel A (`a`) or B as a signal.
+    /// The same force as the terrain model evaluates it (soil patches, `Terrain.fmu`).
+    pub fn soil(&self) -> SoilForcing {
+        SoilForcing {
+            delta1: self.delta1,
+            omega1: self.omega1,
+            delta2: [self.delta2_a, self.delta2_b],
+            omega2: self.omega2,
+            rho: self.rho,
+        }
+    }
+
+    /// The force on wheel A (`a`) or B as a signal (`where = "always"`): the terms of
+    /// [`SoilForcing::force`] as sinusoids, so that the master evaluates them inside the
+    /// right-hand side with its other signals.
     pub fn signal(&self, a: bool) -> Signal {
         let d2 = if a { self.delta2_a } else { self.delta2_b };
         Signal::Analytic(Analytic {
@@ -163,20 +177,8 @@ impl Forcing {
     }
 }
 
-/// A soil patch [x_min, x_max, y_min, y_max] in m.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Patch {
-    pub x_min: f64,
-    pub x_max: f64,
-    pub y_min: f64,
-    pub y_max: f64,
-}
-
-impl Patch {
-    pub fn contains(&self, x: f64, y: f64) -> bool {
-        x >= self.x_min && x <= self.x_max && y >= self.y_min && y <= self.y_max
-    }
-}
+/// A soil patch [x_min, x_max, y_min, y_max] in m (the terrain model's).
+pub use crate::terrain::Patch;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
@@ -346,11 +348,9 @@ impl Scenario {
             }
         }
         for p in &self.patches {
-            if !(p.x_max > p.x_min && p.y_max > p.y_min) {
-                return Err(format!(
-                    "patch {p:?}: a patch is [x_min, x_max, y_min, y_max] with min < max"
-                ));
-            }
+            p.check().map_err(|e| {
+                format!("patch {p:?}: {e} (a patch is [x_min, x_max, y_min, y_max])")
+            })?;
         }
         if self.forcing.is_some_and(|f| f.place == Where::Patches) && self.patches.is_empty() {
             return Err("[forcing] where = \"patches\" needs [terrain] patches".into());
