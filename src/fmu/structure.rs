@@ -8,7 +8,8 @@ use crate::model::ModelError;
 pub type DependencyTable = Vec<(u32, Vec<(u32, bool)>)>;
 
 /// Dependencies of the derivatives and exact outputs on the states and inputs: the union of
-/// the nonzero partial derivatives over the model's structure samples.
+/// the nonzero partial derivatives over the model's structure samples, and of the model's
+/// declared dependencies ([`FmuModel::declared_dependencies`]).
 pub fn dependencies<M: FmuModel>() -> Result<DependencyTable, ModelError> {
     let info = M::info();
     let knowns: Vec<(u32, Access<M>)> = info
@@ -68,6 +69,20 @@ pub fn dependencies<M: FmuModel>() -> Result<DependencyTable, ModelError> {
                     }
                 }
             }
+        }
+    }
+    for (unknown, on) in M::declared_dependencies() {
+        let j = unknowns
+            .iter()
+            .position(|&vr| info.variables[vr as usize].name == *unknown)
+            .unwrap_or_else(|| panic!("declared dependency: {unknown} is no output or derivative"));
+        for known in *on {
+            let k = knowns
+                .iter()
+                .position(|(vr, _)| info.variables[*vr as usize].name == *known)
+                .unwrap_or_else(|| panic!("declared dependency: {known} is no state or input"));
+            nonzero[j][k] = true;
+            unit[j][k] = false;
         }
     }
     Ok(unknowns

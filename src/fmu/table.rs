@@ -63,6 +63,14 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// union of the nonzero entries (`ModelStructure` dependencies).
     fn structure_samples() -> Result<Vec<StructureSample<Self>>, ModelError>;
 
+    /// Dependencies the sampled Jacobian cannot see, by name: (unknown, the states and
+    /// inputs it depends on), e.g. an output that depends on an input only through a
+    /// discontinuity (zero partial derivatives almost everywhere). Added to the sampled ones
+    /// with `dependenciesKind="dependent"`.
+    fn declared_dependencies() -> &'static [(&'static str, &'static [&'static str])] {
+        &[]
+    }
+
     /// The next time event after the discrete states `disc` (a sampled controller), if any.
     fn next_event_time(&self, _disc: &[f64]) -> Option<f64> {
         None
