@@ -21,6 +21,7 @@ pub mod ssp;
 pub mod steering;
 pub mod steering_fmu;
 pub mod terrain;
+pub mod terrain_fmu;
 
 /// The C types crate, for the code [`fmi2_functions!`] generates in the FMU crates.
 pub use libc;

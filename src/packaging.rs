@@ -17,6 +17,7 @@ use crate::heater_fmu::HeaterFmu;
 use crate::platform::{self, Platform};
 use crate::robot_fmu::RobotFmu;
 use crate::steering_fmu::SteeringFmu;
+use crate::terrain_fmu::TerrainFmu;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -25,6 +26,7 @@ pub const FMUS: &[(&str, &str)] = &[
     ("fmu-origami-robot", "OrigamiRobot"),
     ("fmu-sma-heater", "SmaHeater"),
     ("fmu-steering", "Steering"),
+    ("fmu-terrain", "Terrain"),
 ];
 
 /// The FMI 3.0 FMUs: cargo package of the library and model identifier.
@@ -32,6 +34,7 @@ pub const FMUS3: &[(&str, &str)] = &[
     ("fmu3-origami-robot", "OrigamiRobot"),
     ("fmu3-sma-heater", "SmaHeater"),
     ("fmu3-steering", "Steering"),
+    ("fmu3-terrain", "Terrain"),
 ];
 
 /// The FMI version an FMU is packed for.
@@ -413,6 +416,7 @@ fn build_all(out_dir: &Path, platforms: &[&Platform], fmi: Fmi) -> Result<Vec<Pa
         build_fmu_for::<RobotFmu>(out_dir, platforms, fmi)?,
         build_fmu_for::<HeaterFmu>(out_dir, platforms, fmi)?,
         build_fmu_for::<SteeringFmu>(out_dir, platforms, fmi)?,
+        build_fmu_for::<TerrainFmu>(out_dir, platforms, fmi)?,
     ])
 }
 

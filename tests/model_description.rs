@@ -28,6 +28,11 @@ fn models() -> Vec<(&'static str, String, &'static str)> {
             origami_robot::steering_fmu::model_description_xml().expect("controller XML"),
             origami_robot::steering_fmu::GUID,
         ),
+        (
+            "Terrain",
+            origami_robot::terrain_fmu::model_description_xml().expect("terrain XML"),
+            origami_robot::terrain_fmu::GUID,
+        ),
     ]
 }
 
@@ -333,6 +338,11 @@ fn models3() -> Vec<(&'static str, String, &'static str)> {
             "Steering",
             xml3::<origami_robot::steering_fmu::SteeringFmu>().expect("controller FMI 3.0 XML"),
             origami_robot::steering_fmu::TOKEN,
+        ),
+        (
+            "Terrain",
+            xml3::<origami_robot::terrain_fmu::TerrainFmu>().expect("terrain FMI 3.0 XML"),
+            origami_robot::terrain_fmu::TOKEN,
         ),
     ]
 }

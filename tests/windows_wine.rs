@@ -20,7 +20,7 @@ use std::time::Instant;
 use origami_robot::master::Api;
 use origami_robot::platform::WINDOWS_X86_64;
 
-const FMUS: [&str; 3] = ["OrigamiRobot", "SmaHeater", "Steering"];
+const FMUS: [&str; 4] = ["OrigamiRobot", "SmaHeater", "Steering", "Terrain"];
 
 /// DLLs every Windows 10 or newer has (KnownDLLs; bcryptprimitives.dll is where ProcessPrng
 /// lives), besides the `api-ms-win-core-*` API sets.

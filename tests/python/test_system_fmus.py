@@ -16,7 +16,7 @@ import pytest
 from test_conformance import ALL_FUNCTIONS
 
 ROOT = Path(__file__).resolve().parents[2]
-FMUS = {name: ROOT / "target" / "fmu" / f"{name}.fmu" for name in ("SmaHeater", "Steering")}
+FMUS = {name: ROOT / "target" / "fmu" / f"{name}.fmu" for name in ("SmaHeater", "Steering", "Terrain")}
 
 
 @pytest.fixture(scope="module", params=sorted(FMUS))

@@ -1,0 +1,272 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- FMI 3.0, generated from the variable table of Terrain; do not edit. To regenerate, run the
+     test tests/model_description.rs with UPDATE_MODEL_DESCRIPTION=1 set. -->
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="Terrain"
+  instantiationToken="{31c43ca0-5b10-1801-cd11-afbcb58ba6ad}"
+  description="Soil patches of the origami-wheel robot&apos;s floor: the paper&apos;s soil force on a wheel while its contact point is on a patch (Fonseca &amp; Savi 2020, Figs. 14-18)"
+  author="The origami_robot developers"
+  version="0.1.0"
+  copyright="Copyright 2026 the origami_robot developers"
+  license="MIT"
+  generationTool="origami_robot 0.1.0"
+  generationDateAndTime="2026-12-21T00:00:00Z"
+  variableNamingConvention="structured">
+  <ModelExchange
+    modelIdentifier="Terrain"
+    needsCompletedIntegratorStep="true"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="true"
+    providesAdjointDerivatives="true"
+    providesPerElementDependencies="false"
+    providesEvaluateDiscreteStates="false"/>
+  <CoSimulation
+    modelIdentifier="Terrain"
+    canHandleVariableCommunicationStepSize="true"
+    maxOutputDerivativeOrder="1"
+    providesIntermediateUpdate="false"
+    mightReturnEarlyFromDoStep="true"
+    canReturnEarlyAfterIntermediateUpdate="false"
+    hasEventMode="false"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="true"
+    providesAdjointDerivatives="true"
+    providesPerElementDependencies="false"
+    providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes and other events of the FMU"/>
+    <Category name="logStatusWarning" description="Messages returned with fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Messages returned with fmi3Discard (state outside the model&apos;s domain)"/>
+    <Category name="logStatusError" description="Messages returned with fmi3Error (wrong use, invalid values)"/>
+    <Category name="logStatusFatal" description="Messages returned with fmi3Fatal (internal failure)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="18.0" tolerance="1e-6" stepSize="0.0002"/>
+  <ModelVariables>
+    <Float64
+      name="time"
+      valueReference="79"
+      description="Simulation time (the independent variable)"
+      causality="independent"
+      variability="continuous"/>
+    <Float64
+      name="x_contact_A"
+      valueReference="0"
+      description="x position of the floor contact of wheel A (robot output)"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="y_contact_A"
+      valueReference="1"
+      description="y position of the floor contact of wheel A (robot output)"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="x_contact_B"
+      valueReference="2"
+      description="x position of the floor contact of wheel B (robot output)"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="y_contact_B"
+      valueReference="3"
+      description="y position of the floor contact of wheel B (robot output)"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="F_A"
+      valueReference="4"
+      description="Soil force on the radius coordinate of wheel A (0 off the patches)"
+      causality="output"
+      variability="continuous"
+      initial="calculated"
+      unit="N"/>
+    <Float64
+      name="F_B"
+      valueReference="5"
+      description="Soil force on the radius coordinate of wheel B (0 off the patches)"
+      causality="output"
+      variability="continuous"
+      initial="calculated"
+      unit="N"/>
+    <Float64
+      name="on_patch_A"
+      valueReference="6"
+      description="1 while the contact point of wheel A is on a patch, else 0"
+      causality="output"
+      variability="continuous"
+      initial="calculated"
+      unit="1"/>
+    <Float64
+      name="on_patch_B"
+      valueReference="7"
+      description="1 while the contact point of wheel B is on a patch, else 0"
+      causality="output"
+      variability="continuous"
+      initial="calculated"
+      unit="1"/>
+    <Int32
+      name="n_patches"
+      valueReference="8"
+      description="Number of patches in use (1 .. 16)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      start="2"/>
+    <Float64
+      name="delta1"
+      valueReference="9"
+      description="Amplitude of the first harmonic of the soil force"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="N"
+      start="10.0"/>
+    <Float64
+      name="omega1"
+      valueReference="10"
+      description="Angular frequency of the first harmonic"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="rad/s"
+      start="200.0"/>
+    <Float64
+      name="delta2_A"
+      valueReference="11"
+      description="Amplitude of the second harmonic on wheel A"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="N"
+      start="0.0"/>
+    <Float64
+      name="delta2_B"
+      valueReference="12"
+      description="Amplitude of the second harmonic on wheel B"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="N"
+      start="0.0"/>
+    <Float64
+      name="omega2"
+      valueReference="13"
+      description="Angular frequency of the second harmonic"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="rad/s"
+      start="300.0"/>
+    <Float64
+      name="rho"
+      valueReference="14"
+      description="Phase of both harmonics"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="rad"
+      start="0.0"/>
+    <Float64
+      name="x_min"
+      valueReference="15"
+      description="Lower x bound of each patch [m]; the first n_patches are used"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="2.0 -6.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="16"/>
+    </Float64>
+    <Float64
+      name="x_max"
+      valueReference="16"
+      description="Upper x bound of each patch [m]; the first n_patches are used"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="7.0 1.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="16"/>
+    </Float64>
+    <Float64
+      name="y_min"
+      valueReference="17"
+      description="Lower y bound of each patch [m]; the first n_patches are used"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="4.0 3.5 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="16"/>
+    </Float64>
+    <Float64
+      name="y_max"
+      valueReference="18"
+      description="Upper y bound of each patch [m]; the first n_patches are used"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="6.5 14.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="16"/>
+    </Float64>
+    <Float64
+      name="eventIndicator.patch_A"
+      valueReference="80"
+      description="Event indicator: Signed distance [m] of wheel A&apos;s contact point to the boundary of the patches: positive on a patch"
+      causality="local"
+      variability="continuous"
+      initial="calculated"/>
+    <Float64
+      name="eventIndicator.patch_B"
+      valueReference="81"
+      description="Event indicator: Signed distance [m] of wheel B&apos;s contact point to the boundary of the patches: positive on a patch"
+      causality="local"
+      variability="continuous"
+      initial="calculated"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="4" dependencies="0 1" dependenciesKind="dependent dependent"/>
+    <Output valueReference="5" dependencies="2 3" dependenciesKind="dependent dependent"/>
+    <Output valueReference="6" dependencies="0 1" dependenciesKind="dependent dependent"/>
+    <Output valueReference="7" dependencies="2 3" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="4"/>
+    <InitialUnknown valueReference="5"/>
+    <InitialUnknown valueReference="6"/>
+    <InitialUnknown valueReference="7"/>
+    <EventIndicator valueReference="80"/>
+    <EventIndicator valueReference="81"/>
+  </ModelStructure>
+</fmiModelDescription>
