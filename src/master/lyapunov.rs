@@ -163,7 +163,7 @@ pub fn spectrum(fmu: &Fmu, sc: &Scenario, dynamic: &[&str]) -> Result<Spectrum, 
     // The same start as the scenario runs (the asymmetry as a start value of R_A).
     let shifted;
     let sc = if sc.asymmetry != 0.0 {
-        shifted = with_asymmetry(fmu, sc, Interface::ModelExchange)?;
+        shifted = with_asymmetry(fmu, None, sc, Interface::ModelExchange)?;
         &shifted
     } else {
         sc

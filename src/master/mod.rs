@@ -28,7 +28,7 @@ pub use loader::{file_uri, Fmu, PLATFORM};
 pub use me::{initialize, MeSim};
 pub use record::{Recorder, Trajectory};
 pub use regime::Regime;
-pub use run::{run, Run, RunOptions};
+pub use run::{run, run_with, Run, RunOptions};
 pub use scenario::Scenario;
 pub use signal::{Analytic, Signal};
 pub use system::{Block, Failure, Node, Port, System};

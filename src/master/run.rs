@@ -12,39 +12,35 @@ use super::record::{Recorder, Trajectory};
 use super::scenario::{Patch, Scenario, Where};
 use super::system::{Block, System};
 use crate::integrate::{Options, Stats};
+use crate::terrain::{SoilForcing, TerrainParams};
 
-/// The soil patches: the forcing acts on a wheel while its contact point is on a patch.
+/// The soil patches as a block of the master: the forcing acts on a wheel while its contact
+/// point is on a patch ([`crate::terrain::forces`], the model `Terrain.fmu` evaluates).
 /// Inputs: the contact points; outputs: the soil forces F_A, F_B.
 pub struct Terrain {
     pub patches: Vec<Patch>,
-    pub force_a: super::signal::Signal,
-    pub force_b: super::signal::Signal,
+    pub soil: SoilForcing,
 }
 
 impl Terrain {
     pub fn on_patch(&self, x: f64, y: f64) -> bool {
-        self.patches.iter().any(|p| p.contains(x, y))
+        crate::terrain::on_patch(&self.patches, x, y)
     }
 }
 
+/// The robot's outputs a terrain reads, and its inputs a terrain drives.
+pub const CONTACTS: [&str; 4] = ["x_contact_A", "y_contact_A", "x_contact_B", "y_contact_B"];
+pub const SOIL_FORCES: [&str; 2] = ["F_A", "F_B"];
+
 impl Block for Terrain {
     fn inputs(&self) -> &[&'static str] {
-        &["x_contact_A", "y_contact_A", "x_contact_B", "y_contact_B"]
+        &CONTACTS
     }
     fn outputs(&self) -> &[&'static str] {
-        &["F_A", "F_B"]
+        &SOIL_FORCES
     }
     fn eval(&mut self, t: f64, u: &[f64], y: &mut [f64]) {
-        y[0] = if self.on_patch(u[0], u[1]) {
-            self.force_a.value(t)
-        } else {
-            0.0
-        };
-        y[1] = if self.on_patch(u[2], u[3]) {
-            self.force_b.value(t)
-        } else {
-            0.0
-        };
+        y.copy_from_slice(&crate::terrain::forces(&self.patches, &self.soil, t, u));
     }
 }
 
@@ -55,6 +51,18 @@ pub const COMPONENT: &str = "robot";
 /// initialized.
 pub fn scenario_system<'a>(
     fmu: &'a Fmu,
+    sc: &Scenario,
+    interface: Interface,
+) -> Result<System<'a>, String> {
+    scenario_system_with(fmu, None, sc, interface)
+}
+
+/// [`scenario_system`] with the soil patches simulated by `terrain`, a `Terrain.fmu`
+/// (component `terrain`, its parameters from the scenario's `[terrain]` and `[forcing]`),
+/// instead of the built-in [`Terrain`] block when given.
+pub fn scenario_system_with<'a>(
+    fmu: &'a Fmu,
+    terrain: Option<&'a Fmu>,
     sc: &Scenario,
     interface: Interface,
 ) -> Result<System<'a>, String> {
@@ -74,19 +82,32 @@ pub fn scenario_system<'a>(
                 sys.drive(&format!("{COMPONENT}.F_B"), f.signal(false))?;
             }
             Where::Patches => {
-                sys.add_block(
-                    "terrain",
-                    Box::new(Terrain {
-                        patches: sc.patches.clone(),
-                        force_a: f.signal(true),
-                        force_b: f.signal(false),
-                    }),
-                );
-                for v in ["x_contact_A", "y_contact_A", "x_contact_B", "y_contact_B"] {
+                match terrain {
+                    None => {
+                        sys.add_block(
+                            "terrain",
+                            Box::new(Terrain {
+                                patches: sc.patches.clone(),
+                                soil: f.soil(),
+                            }),
+                        );
+                    }
+                    Some(t) => {
+                        let p = TerrainParams::from_patches(&sc.patches, f.soil())
+                            .map_err(|e| format!("[terrain]: {e}"))?;
+                        let inst = t.instantiate("terrain", interface)?;
+                        for (k, v) in crate::terrain_fmu::parameter_values(&p) {
+                            inst.set_number(k, v)?;
+                        }
+                        sys.add_fmu(inst);
+                    }
+                }
+                for v in CONTACTS {
                     sys.connect(&format!("{COMPONENT}.{v}"), &format!("terrain.{v}"))?;
                 }
-                sys.connect("terrain.F_A", &format!("{COMPONENT}.F_A"))?;
-                sys.connect("terrain.F_B", &format!("{COMPONENT}.F_B"))?;
+                for v in SOIL_FORCES {
+                    sys.connect(&format!("terrain.{v}"), &format!("{COMPONENT}.{v}"))?;
+                }
             }
             Where::None => {}
         }
@@ -212,9 +233,15 @@ fn instants(sc: &Scenario, with_breakpoints: bool) -> Instants {
 
 /// Run a scenario.
 pub fn run(fmu: &Fmu, sc: &Scenario, opts: RunOptions) -> Run {
+    run_with(fmu, None, sc, opts)
+}
+
+/// Run a scenario, its soil patches simulated by `terrain` (a `Terrain.fmu`) when given
+/// (see [`scenario_system_with`]).
+pub fn run_with(fmu: &Fmu, terrain: Option<&Fmu>, sc: &Scenario, opts: RunOptions) -> Run {
     let wall = Instant::now();
     let mut out = Run::default();
-    if let Err(e) = run_into(fmu, sc, opts, &mut out) {
+    if let Err(e) = run_into(fmu, terrain, sc, opts, &mut out) {
         out.failed = Some((out.trajectory.rows.last().map_or(0.0, |r| r[0]), e));
     }
     out.wall = wall.elapsed();
@@ -266,10 +293,11 @@ pub fn default_communication_step(sc: &Scenario) -> f64 {
 /// for both interfaces (R_A is a state with initial="exact").
 pub(super) fn with_asymmetry(
     fmu: &Fmu,
+    terrain: Option<&Fmu>,
     sc: &Scenario,
     interface: Interface,
 ) -> Result<Scenario, String> {
-    let mut sys = scenario_system(fmu, sc, interface)?;
+    let mut sys = scenario_system_with(fmu, terrain, sc, interface)?;
     initialize(&mut sys, 0.0, sc.stop_time, None)?;
     let r0 = sys.value(0.0, &format!("{COMPONENT}.R_A"))?;
     for i in sys.fmus() {
@@ -282,10 +310,16 @@ pub(super) fn with_asymmetry(
     Ok(c)
 }
 
-fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result<(), String> {
+fn run_into(
+    fmu: &Fmu,
+    terrain: Option<&Fmu>,
+    sc: &Scenario,
+    opts: RunOptions,
+    out: &mut Run,
+) -> Result<(), String> {
     let shifted;
     let sc = if sc.asymmetry != 0.0 {
-        shifted = with_asymmetry(fmu, sc, opts.interface)?;
+        shifted = with_asymmetry(fmu, terrain, sc, opts.interface)?;
         &shifted
     } else {
         sc
@@ -297,7 +331,7 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
         .map(|&k| md.variables[k].name.clone())
         .collect();
     let weights: Vec<f64> = out.state_names.iter().map(|n| state_weight(n)).collect();
-    let mut sys = scenario_system(fmu, sc, opts.interface)?;
+    let mut sys = scenario_system_with(fmu, terrain, sc, opts.interface)?;
     let cs = opts.interface == Interface::CoSimulation;
     initialize(&mut sys, 0.0, sc.stop_time, cs.then_some(sc.rtol))?;
     let mut rec = match &sc.outputs {
@@ -364,7 +398,7 @@ fn run_into(fmu: &Fmu, sc: &Scenario, opts: RunOptions, out: &mut Run) -> Result
     let mut sim = MeSim::new(sys, 0.0, sc.stop_time, options(sc, &opts))?;
     rec.sample(&mut sim.sys, 0.0)?;
     let mut twin = if opts.lyapunov {
-        let mut s = scenario_system(fmu, sc, Interface::ModelExchange)?;
+        let mut s = scenario_system_with(fmu, terrain, sc, Interface::ModelExchange)?;
         initialize(&mut s, 0.0, sc.stop_time, None)?;
         Some(MeSim::new(s, 0.0, sc.stop_time, options(sc, &opts))?)
     } else {
