@@ -1103,12 +1103,81 @@ pub fn closed_loop_slalom() -> SystemSpec {
     )
 }
 
+/// The soil patches of `ClosedLoopPatches` [x_min, x_max, y_min, y_max] [m], 3 m by 3 m, each
+/// crossed by both wheels' contact points (0.25 m either side of the path): one across the
+/// first side of the 16 m square (y = 0, x from 3 to 6 m; both wheels open, held near 325 K),
+/// one across the second side just after the first corner (the controller's path runs there
+/// at x = 18.7 m, y from 2 to 5 m, at t = 9.6-11.1 s, while both wheels are closed above
+/// 327 K, the austenite temperature: one well only, which the forcing cannot leave). Where
+/// they lie matters: the forcing knocks an open wheel held near 325 K into its closed well in
+/// about one crossing in three, and the controller, which tracks the wheels' phases from their
+/// temperatures, does not recover from that (README, "Coupling the robot"); on the first patch
+/// the phase rho = 0 is one where it does not happen (measured: rho = 1.5 and 4.5 rad there
+/// close both wheels and the lap fails).
+pub const SQUARE_PATCHES: [[f64; 4]; 2] = [[3.0, 6.0, -1.5, 1.5], [17.0, 20.0, 2.0, 5.0]];
+
+/// The closed loop of `ClosedLoopSquare` on the soil patches [`SQUARE_PATCHES`] (the terrain
+/// of Figs. 14-16 of the paper with the controller in the loop): the terrain reads the
+/// robot's contact points and drives its soil forces with the forcing of
+/// scenarios/fig14.toml (delta1 = 10 N, omega1 = 200 rad/s, omega2 = 300 rad/s) and
+/// delta2 = 1 N on both wheels. Communication step 1/4096 s (0.24 ms, about a hundredth of
+/// the period of the 300 rad/s harmonic, as the runner's rule; a binary fraction, so that
+/// masters that add steps and masters that multiply them meet the same instants).
+pub fn closed_loop_patches() -> SystemSpec {
+    let mut spec = closed_loop(
+        "ClosedLoopPatches",
+        "Heater + robot + steering controller + soil patches: one lap of the counter-clockwise \
+         16 m square with a patch across its first and second sides, where the paper's soil \
+         force (delta1 = 10 N at 200 rad/s, delta2 = 1 N at 300 rad/s) acts on a wheel whose \
+         contact point is on it; speed-driven at 2 m/s",
+        &[(16.0, 0.0), (16.0, 16.0), (0.0, 16.0), (0.0, 0.0)],
+        40.0,
+    );
+    spec.step_size = 1.0 / 4096.0;
+    let contacts = ["x_contact_A", "y_contact_A", "x_contact_B", "y_contact_B"];
+    let spec = spec
+        .component("terrain", "Terrain")
+        .connect_same("robot", "terrain", &contacts)
+        .connect_same("terrain", "robot", &["F_A", "F_B"])
+        .expose("terrain", &["F_A", "F_B", "on_patch_A", "on_patch_B"])
+        .expose("robot", &contacts);
+    let patches: Vec<crate::terrain::Patch> = SQUARE_PATCHES
+        .iter()
+        .map(|p| crate::terrain::Patch {
+            x_min: p[0],
+            x_max: p[1],
+            y_min: p[2],
+            y_max: p[3],
+        })
+        .collect();
+    let forcing = crate::terrain::SoilForcing {
+        delta2: [1.0; 2],
+        ..crate::terrain::SoilForcing::default()
+    };
+    let params = crate::terrain::TerrainParams::from_patches(&patches, forcing)
+        .expect("the patches of the square are valid");
+    let values: Vec<(&str, String)> = crate::terrain_fmu::parameter_values(&params)
+        .into_iter()
+        .map(|(k, v)| {
+            let text = if k == "n_patches" {
+                format!("{v}")
+            } else {
+                real(v)
+            };
+            (k, text)
+        })
+        .collect();
+    let refs: Vec<(&str, &str)> = values.iter().map(|(k, v)| (*k, v.as_str())).collect();
+    spec.set("terrain", &refs)
+}
+
 /// Every system `cargo run --release --bin build-systems` writes.
 pub fn project_systems() -> Vec<SystemSpec> {
     vec![
         open_loop_fig11(),
         closed_loop_square(),
         closed_loop_slalom(),
+        closed_loop_patches(),
     ]
 }
 
