@@ -113,6 +113,17 @@ fn the_fmu_gives_the_forces_of_the_runners_block_on_and_off_the_patches() {
         }
     }
     assert!(on > 500 && off > 500, "{on} points on a patch, {off} off");
+    // The force changes with time alone (the same inputs, a new time: a new value).
+    inst.set_real(&inputs, &[3.0, 5.0, 3.0, 5.0]).unwrap();
+    let mut seen = Vec::new();
+    for t in [0.01, 0.02, 0.03] {
+        inst.set_time(t).unwrap();
+        let mut y = [0.0; 2];
+        inst.get_real(&outputs[..2], &mut y).unwrap();
+        assert_eq!(y[0], f.soil().force(0, t), "t = {t}");
+        seen.push(y[0]);
+    }
+    assert!(seen[0] != seen[1] && seen[1] != seen[2], "{seen:?}");
 }
 
 #[test]

@@ -177,7 +177,8 @@ fn the_closed_loop_on_the_patches_follows_the_square_in_both_interfaces() {
         .map(|(a, b)| (a.1 - b.1).hypot(a.2 - b.2))
         .fold(0.0, f64::max);
     eprintln!("largest gap between the ME and CS paths: {gap:.3} m");
-    assert!(gap < 3.0, "ME and CS paths {gap} m apart");
+    // Measured 0.047 m: Jacobi at 0.24 ms is close to the one integrator.
+    assert!(gap < 0.5, "ME and CS paths {gap} m apart");
 }
 
 /// fig14.toml's case delta2 = 1 N, its physics unchanged.

@@ -347,7 +347,7 @@ impl<M: FmuModel> Instance<M> {
             self.time = t;
             // Autonomous models keep their cached results; a model with time events or
             // time-dependent equations is re-evaluated.
-            if M::info().nd > 0 {
+            if M::info().nd > 0 || M::TIME_DEPENDENT {
                 self.invalidate();
             }
         }

@@ -26,6 +26,11 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// computed only when one of them is requested (`()` for a model without).
     type Costly: Copy;
 
+    /// Whether the equations depend on time explicitly, not only through the states and
+    /// inputs (the terrain's soil force): a new time then invalidates what was computed at
+    /// the old one, as it does for a sampled model.
+    const TIME_DEPENDENT: bool = false;
+
     /// The model's description: identifier, GUID, variable table, units, experiment.
     fn info() -> &'static ModelInfo<Self>;
 

@@ -125,6 +125,9 @@ impl FmuModel for TerrainFmu {
     type DualPoint = DualPoint;
     type Costly = ();
 
+    /// F = delta1 sin(omega1 t + rho) + ...: the outputs change with time alone.
+    const TIME_DEPENDENT: bool = true;
+
     fn info() -> &'static ModelInfo<Self> {
         &INFO
     }
