@@ -1,5 +1,5 @@
-"""The other FMUs of the system, SmaHeater.fmu and Steering.fmu, built by the same command and
-the same FMI 2.0 layer as the robot: fmpy validate, fmutool -check, xmllint against the FMI
+"""The other FMUs of the system, SmaHeater.fmu, Steering.fmu and Terrain.fmu, built by the same
+command and the same FMI 2.0 layer as the robot: fmpy validate, fmutool -check, xmllint against the FMI
 2.0 XSD, exactly the 44 FMI 2.0 symbols, both interfaces, and a short simulation in each
 interface that checks behaviour (heating raises the temperature; the controller's currents
 are piecewise constant on its sample grid, within I_max, and turn towards the waypoint)."""
