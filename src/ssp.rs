@@ -1141,15 +1141,7 @@ pub fn closed_loop_patches() -> SystemSpec {
         .connect_same("terrain", "robot", &["F_A", "F_B"])
         .expose("terrain", &["F_A", "F_B", "on_patch_A", "on_patch_B"])
         .expose("robot", &contacts);
-    let patches: Vec<crate::terrain::Patch> = SQUARE_PATCHES
-        .iter()
-        .map(|p| crate::terrain::Patch {
-            x_min: p[0],
-            x_max: p[1],
-            y_min: p[2],
-            y_max: p[3],
-        })
-        .collect();
+    let patches: Vec<crate::terrain::Patch> = SQUARE_PATCHES.map(Into::into).to_vec();
     let forcing = crate::terrain::SoilForcing {
         delta2: [1.0; 2],
         ..crate::terrain::SoilForcing::default()

@@ -37,15 +37,7 @@ fn folder() -> &'static PathBuf {
 }
 
 fn patches() -> Vec<Patch> {
-    SQUARE_PATCHES
-        .iter()
-        .map(|p| Patch {
-            x_min: p[0],
-            x_max: p[1],
-            y_min: p[2],
-            y_max: p[3],
-        })
-        .collect()
+    SQUARE_PATCHES.map(Patch::from).to_vec()
 }
 
 const SQUARE: [(f64, f64); 4] = [(16.0, 0.0), (16.0, 16.0), (0.0, 16.0), (0.0, 0.0)];
@@ -224,6 +216,15 @@ fn compare(a: &[Vec<f64>], b: &[Vec<f64>]) -> (f64, f64, f64) {
     (first, before, after)
 }
 
+/// The scenario with the runner's terrain block and with the terrain FMU, both succeeded.
+fn both(robot: &Fmu, terrain: &Fmu, sc: &Scenario, opts: RunOptions) -> (master::Run, master::Run) {
+    let block = master::run(robot, sc, opts);
+    let fmu = master::run_with(robot, Some(terrain), sc, opts);
+    assert!(block.failed.is_none(), "{:?}", block.failed);
+    assert!(fmu.failed.is_none(), "{:?}", fmu.failed);
+    (block, fmu)
+}
+
 fn loaded(id: &str) -> Fmu {
     Fmu::load(&folder().join(format!("{id}.fmu"))).unwrap()
 }
@@ -239,14 +240,7 @@ fn a_scenario_with_the_terrain_fmu_is_the_run_with_the_terrain_block() {
         interface: Interface::CoSimulation,
         ..RunOptions::default()
     };
-    let block = master::run(&robot, &sc, opts);
-    let fmu = master::run_with(&robot, Some(&terrain), &sc, opts);
-    assert!(
-        block.failed.is_none() && fmu.failed.is_none(),
-        "{:?} {:?}",
-        block.failed,
-        fmu.failed
-    );
+    let (block, fmu) = both(&robot, &terrain, &sc, opts);
     assert_eq!(block.trajectory.names, fmu.trajectory.names);
     assert_eq!(block.trajectory.rows, fmu.trajectory.rows);
     let forced = fmu.trajectory.rows.iter().filter(|r| r[6] != 0.0).count();
@@ -256,14 +250,7 @@ fn a_scenario_with_the_terrain_fmu_is_the_run_with_the_terrain_block() {
     // The runs agree to the integration error until the robot enters patch 1 (t ~ 8 s),
     // then the forced wheels (a chaotic regime) amplify that difference.
     let opts = RunOptions::default();
-    let block = master::run(&robot, &sc, opts);
-    let fmu = master::run_with(&robot, Some(&terrain), &sc, opts);
-    assert!(
-        block.failed.is_none() && fmu.failed.is_none(),
-        "{:?} {:?}",
-        block.failed,
-        fmu.failed
-    );
+    let (block, fmu) = both(&robot, &terrain, &sc, opts);
     // The robot's own (its lift-off indicators) in both; the terrain's crossings besides.
     assert!(
         fmu.state_events >= block.state_events + 2,

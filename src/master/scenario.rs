@@ -304,17 +304,7 @@ impl Scenario {
             forcing,
             patches: f
                 .terrain
-                .map(|t| {
-                    t.patches
-                        .iter()
-                        .map(|p| Patch {
-                            x_min: p[0],
-                            x_max: p[1],
-                            y_min: p[2],
-                            y_max: p[3],
-                        })
-                        .collect()
-                })
+                .map(|t| t.patches.iter().map(|&p| Patch::from(p)).collect())
                 .unwrap_or_default(),
             sweep,
             transient: a.transient,

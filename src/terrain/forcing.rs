@@ -39,23 +39,13 @@ impl SoilForcing {
 
     /// Every number finite, or the error naming the first that is not.
     pub fn check(&self) -> Result<(), ModelError> {
-        let named = [
+        super::finite_parameters([
             ("delta1", self.delta1),
             ("omega1", self.omega1),
             ("delta2_A", self.delta2[0]),
             ("delta2_B", self.delta2[1]),
             ("omega2", self.omega2),
             ("rho", self.rho),
-        ];
-        for (name, value) in named {
-            if !value.is_finite() {
-                return Err(ModelError::InvalidParameter {
-                    name,
-                    value,
-                    reason: "not a finite number",
-                });
-            }
-        }
-        Ok(())
+        ])
     }
 }

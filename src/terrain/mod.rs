@@ -10,6 +10,20 @@ pub use self::forcing::SoilForcing;
 pub use self::params::{TerrainParams, N_PATCH_MAX};
 pub use self::patch::{on_patch, patch_indicator, Patch};
 
+use crate::model::{ModelError, Real};
+
+/// Every named parameter finite, or the error naming the first that is not.
+fn finite_parameters<const N: usize>(named: [(&'static str, Real); N]) -> Result<(), ModelError> {
+    match named.into_iter().find(|(_, v)| !v.is_finite()) {
+        Some((name, value)) => Err(ModelError::InvalidParameter {
+            name,
+            value,
+            reason: "not a finite number",
+        }),
+        None => Ok(()),
+    }
+}
+
 /// The soil forces [F_A, F_B] at time t on wheels whose contact points are
 /// `contacts` = [x_A, y_A, x_B, y_B] [m]: each wheel's force where its contact point is on a
 /// patch, 0 elsewhere.

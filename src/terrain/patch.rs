@@ -12,6 +12,18 @@ pub struct Patch {
     pub y_max: Real,
 }
 
+/// `[x_min, x_max, y_min, y_max]`, the scenarios' notation.
+impl From<[Real; 4]> for Patch {
+    fn from(b: [Real; 4]) -> Patch {
+        Patch {
+            x_min: b[0],
+            x_max: b[1],
+            y_min: b[2],
+            y_max: b[3],
+        }
+    }
+}
+
 impl Patch {
     pub fn contains(&self, x: Real, y: Real) -> bool {
         x >= self.x_min && x <= self.x_max && y >= self.y_min && y <= self.y_max
@@ -34,21 +46,12 @@ impl Patch {
 
     /// A finite patch with min < max on both axes, or the error naming the bad bound.
     pub fn check(&self) -> Result<(), ModelError> {
-        let bounds = [
+        super::finite_parameters([
             ("x_min", self.x_min),
             ("x_max", self.x_max),
             ("y_min", self.y_min),
             ("y_max", self.y_max),
-        ];
-        for (name, value) in bounds {
-            if !value.is_finite() {
-                return Err(ModelError::InvalidParameter {
-                    name,
-                    value,
-                    reason: "not a finite number",
-                });
-            }
-        }
+        ])?;
         if self.x_min >= self.x_max {
             return Err(ModelError::InvalidParameter {
                 name: "x_min",

@@ -65,6 +65,21 @@ macro_rules! param {
     ($($t:tt)*) => { $crate::table_param!(TerrainParams, $($t)*) };
 }
 
+/// The amplitude of the second harmonic on wheel `$w` (index `$i` of `delta2`).
+macro_rules! delta2 {
+    ($w:literal, $i:literal) => {
+        V::new(
+            concat!("delta2_", $w),
+            "N",
+            concat!("Amplitude of the second harmonic on wheel ", $w),
+            Access::Param {
+                get: |p: &TerrainParams| p.forcing.delta2[$i],
+                set: |p: &mut TerrainParams, v: Real| p.forcing.delta2[$i] = v,
+            },
+        )
+    };
+}
+
 /// The table: the given variables, then the bounds of each patch (k from 1, the structured
 /// naming of arrays).
 macro_rules! with_patches {
@@ -141,24 +156,8 @@ pub static VARIABLES: &[V] = with_patches!([
     ),
     param!("delta1", "N", "Amplitude of the first harmonic of the soil force", forcing.delta1),
     param!("omega1", "rad/s", "Angular frequency of the first harmonic", forcing.omega1),
-    V::new(
-        "delta2_A",
-        "N",
-        "Amplitude of the second harmonic on wheel A",
-        Access::Param {
-            get: |p: &TerrainParams| p.forcing.delta2[0],
-            set: |p: &mut TerrainParams, v: Real| p.forcing.delta2[0] = v,
-        },
-    ),
-    V::new(
-        "delta2_B",
-        "N",
-        "Amplitude of the second harmonic on wheel B",
-        Access::Param {
-            get: |p: &TerrainParams| p.forcing.delta2[1],
-            set: |p: &mut TerrainParams, v: Real| p.forcing.delta2[1] = v,
-        },
-    ),
+    delta2!("A", 0),
+    delta2!("B", 1),
     param!("omega2", "rad/s", "Angular frequency of the second harmonic", forcing.omega2),
     param!("rho", "rad", "Phase of both harmonics", forcing.rho),
 ] 0 => "1", 1 => "2", 2 => "3", 3 => "4", 4 => "5", 5 => "6", 6 => "7", 7 => "8",
