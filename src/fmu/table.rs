@@ -26,6 +26,11 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// computed only when one of them is requested (`()` for a model without).
     type Costly: Copy;
 
+    /// Whether the equations depend on time explicitly, not only through the states and
+    /// inputs (the terrain's soil force): a new time then invalidates what was computed at
+    /// the old one, as it does for a sampled model.
+    const TIME_DEPENDENT: bool = false;
+
     /// The model's description: identifier, GUID, variable table, units, experiment.
     fn info() -> &'static ModelInfo<Self>;
 
@@ -66,6 +71,14 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// Parameter sets and valid (x, u) points over which the Jacobian's structure is the
     /// union of the nonzero entries (`ModelStructure` dependencies).
     fn structure_samples() -> Result<Vec<StructureSample<Self>>, ModelError>;
+
+    /// Dependencies the sampled Jacobian cannot see, by name: (unknown, the states and
+    /// inputs it depends on), e.g. an output that depends on an input only through a
+    /// discontinuity (zero partial derivatives almost everywhere). Added to the sampled ones
+    /// with `dependenciesKind="dependent"`.
+    fn declared_dependencies() -> &'static [(&'static str, &'static [&'static str])] {
+        &[]
+    }
 
     /// The next time event after the discrete states `disc` (a sampled controller), if any.
     fn next_event_time(&self, _disc: &[f64]) -> Option<f64> {
