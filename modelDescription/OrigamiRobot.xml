@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{b52305d9-cfec-2011-b53b-81fb41e13765}"
+  guid="{1122e808-d138-16da-bf6c-c6a9b839b8ca}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -1087,6 +1087,66 @@
       variability="fixed"
       initial="exact">
       <Enumeration declaredType="InvalidInputs" start="1"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable
+      name="delta1"
+      valueReference="97"
+      description="Built-in soil force on both wheels, added to F_A and F_B: F_i = delta1 sin(omega1 t + rho) + delta2_i sin(omega2 t + rho); amplitude of the first harmonic (0 with delta2_A = delta2_B = 0: off)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable
+      name="omega1"
+      valueReference="98"
+      description="Built-in soil force: angular frequency of the first harmonic"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="rad/s" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable
+      name="delta2_A"
+      valueReference="99"
+      description="Built-in soil force: amplitude of the second harmonic on wheel A"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable
+      name="delta2_B"
+      valueReference="100"
+      description="Built-in soil force: amplitude of the second harmonic on wheel B"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable
+      name="omega2"
+      valueReference="101"
+      description="Built-in soil force: angular frequency of the second harmonic"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="rad/s" start="300.0"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable
+      name="rho"
+      valueReference="102"
+      description="Built-in soil force: phase of both harmonics"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

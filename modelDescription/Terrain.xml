@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Terrain"
-  guid="{f9545775-5e55-a8e4-d132-f614db138839}"
+  guid="{fc9d20a0-5447-1862-12f8-ee83cde70563}"
   description="Soil patches of the origami-wheel robot&apos;s floor: the paper&apos;s soil force on a wheel while its contact point is on a patch (Fonseca &amp; Savi 2020, Figs. 14-18)"
   author="The origami_robot developers"
   version="0.1.0"
@@ -52,6 +52,14 @@
       <BaseUnit s="-1" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Enumeration>
+        <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+        <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and other events of the FMU"/>
     <Category name="logStatusWarning" description="Messages returned with fmi2Warning"/>
@@ -846,6 +854,16 @@
       variability="fixed"
       initial="exact">
       <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable
+      name="invalid_inputs"
+      valueReference="79"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="InvalidInputs" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

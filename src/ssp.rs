@@ -286,10 +286,16 @@ impl SystemSpec {
     /// placeholder before the first step (fmpy's `simulate_ssp` sets every connector to 0.0)
     /// gets that step run on the input's start value and a logged warning, not an error.
     pub fn hold_invalid_inputs(self) -> Self {
-        let names: Vec<String> = self.components.iter().map(|c| c.name.clone()).collect();
-        names.iter().fold(self, |spec, c| {
-            spec.set(c, &[(crate::fmu::INVALID_INPUTS_NAME, HOLD)])
-        })
+        let name = crate::fmu::INVALID_INPUTS_NAME;
+        let names: Vec<String> = self
+            .components
+            .iter()
+            .map(|c| c.name.clone())
+            .filter(|c| !self.parameters.iter().any(|(k, v, _)| k == c && v == name))
+            .collect();
+        names
+            .iter()
+            .fold(self, |spec, c| spec.set(c, &[(name, HOLD)]))
     }
 
     /// Add `resources/<name>` to the archive.
@@ -1176,7 +1182,7 @@ pub fn closed_loop_patches() -> SystemSpec {
         })
         .collect();
     let refs: Vec<(&str, &str)> = values.iter().map(|(k, v)| (*k, v.as_str())).collect();
-    spec.set("terrain", &refs)
+    spec.set("terrain", &refs).hold_invalid_inputs()
 }
 
 /// Every system `cargo run --release --bin build-systems` writes.

@@ -1139,3 +1139,38 @@ fn invalid_inputs_hold_is_an_fmi3_warning_that_keeps_the_value() {
         assert_eq!(s3::fmi3ExitInitializationMode(c), fmi3OK);
     }
 }
+
+#[test]
+fn the_heater_holds_a_value_outside_the_declared_range_that_its_model_would_take() {
+    use origami_robot::fmi2::types::fmi2Status;
+    use origami_robot::heater_fmu::HeaterFmu;
+    let ok = fmi2Status::fmi2OK;
+    // L1_A has min = 0 in the table; the heater's own check only asks for a finite number.
+    let log: Log = Default::default();
+    let f = Box::new(callbacks(&log));
+    let name = CString::new("h2").unwrap();
+    let guid = CString::new(HeaterFmu::info().guid).unwrap();
+    let (policy, l1) = (vr::<HeaterFmu>("invalid_inputs"), vr::<HeaterFmu>("L1_A"));
+    unsafe {
+        let c = h2::fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &*f, 0, 1);
+        assert!(!c.is_null());
+        assert_eq!(h2::fmi2SetInteger(c, &policy, 1, &2), ok);
+        assert_eq!(h2::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), ok);
+        assert_eq!(h2::fmi2EnterInitializationMode(c), ok);
+        let get = || {
+            let mut v = f64::NAN;
+            assert_eq!(h2::fmi2GetReal(c, &l1, 1, &mut v), ok);
+            v
+        };
+        let start = get();
+        assert_eq!(h2::fmi2SetReal(c, &l1, 1, &-0.01), fmi2Status::fmi2Warning);
+        assert_eq!(get(), start);
+        assert!(log
+            .borrow()
+            .iter()
+            .any(|r| r.message.contains("L1_A = -0.01 is outside its physical range")));
+        assert_eq!(h2::fmi2SetReal(c, &l1, 1, &0.02), ok);
+        assert_eq!(get(), 0.02);
+        h2::fmi2FreeInstance(c);
+    }
+}

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="OrigamiRobot"
-  instantiationToken="{c76b7933-447a-0518-522c-a0350bf3483d}"
+  instantiationToken="{32cb0912-1ff3-88cd-5dc7-e219f4831757}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -126,7 +126,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="97"
+      valueReference="103"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"
@@ -1007,15 +1007,69 @@
       declaredType="InvalidInputs"
       start="1"/>
     <Float64
-      name="eventIndicator.N_A"
+      name="delta1"
+      valueReference="97"
+      description="Built-in soil force on both wheels, added to F_A and F_B: F_i = delta1 sin(omega1 t + rho) + delta2_i sin(omega2 t + rho); amplitude of the first harmonic (0 with delta2_A = delta2_B = 0: off)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="N"
+      start="0.0"/>
+    <Float64
+      name="omega1"
       valueReference="98"
+      description="Built-in soil force: angular frequency of the first harmonic"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="rad/s"
+      start="200.0"/>
+    <Float64
+      name="delta2_A"
+      valueReference="99"
+      description="Built-in soil force: amplitude of the second harmonic on wheel A"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="N"
+      start="0.0"/>
+    <Float64
+      name="delta2_B"
+      valueReference="100"
+      description="Built-in soil force: amplitude of the second harmonic on wheel B"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="N"
+      start="0.0"/>
+    <Float64
+      name="omega2"
+      valueReference="101"
+      description="Built-in soil force: angular frequency of the second harmonic"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="rad/s"
+      start="300.0"/>
+    <Float64
+      name="rho"
+      valueReference="102"
+      description="Built-in soil force: phase of both harmonics"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="rad"
+      start="0.0"/>
+    <Float64
+      name="eventIndicator.N_A"
+      valueReference="104"
       description="Event indicator: Normal force on wheel A [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator.N_B"
-      valueReference="99"
+      valueReference="105"
       description="Event indicator: Normal force on wheel B [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
@@ -1122,7 +1176,7 @@
     <InitialUnknown valueReference="92"/>
     <InitialUnknown valueReference="93"/>
     <InitialUnknown valueReference="94"/>
-    <EventIndicator valueReference="98"/>
-    <EventIndicator valueReference="99"/>
+    <EventIndicator valueReference="104"/>
+    <EventIndicator valueReference="105"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Terrain"
-  instantiationToken="{31c43ca0-5b10-1801-cd11-afbcb58ba6ad}"
+  instantiationToken="{9575c323-5eea-9c78-ab9e-db1367c7317e}"
   description="Soil patches of the origami-wheel robot&apos;s floor: the paper&apos;s soil force on a wheel while its contact point is on a patch (Fonseca &amp; Savi 2020, Figs. 14-18)"
   author="The origami_robot developers"
   version="0.1.0"
@@ -57,6 +57,12 @@
       <BaseUnit s="-1" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
+      <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
+      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+    </EnumerationType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and other events of the FMU"/>
     <Category name="logStatusWarning" description="Messages returned with fmi3Warning"/>
@@ -68,7 +74,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="79"
+      valueReference="80"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"/>
@@ -242,16 +248,25 @@
       start="6.5 14.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="16"/>
     </Float64>
+    <Enumeration
+      name="invalid_inputs"
+      valueReference="79"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      declaredType="InvalidInputs"
+      start="1"/>
     <Float64
       name="eventIndicator.patch_A"
-      valueReference="80"
+      valueReference="81"
       description="Event indicator: Signed distance [m] of wheel A&apos;s contact point to the boundary of the patches: positive on a patch"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator.patch_B"
-      valueReference="81"
+      valueReference="82"
       description="Event indicator: Signed distance [m] of wheel B&apos;s contact point to the boundary of the patches: positive on a patch"
       causality="local"
       variability="continuous"
@@ -266,7 +281,7 @@
     <InitialUnknown valueReference="5"/>
     <InitialUnknown valueReference="6"/>
     <InitialUnknown valueReference="7"/>
-    <EventIndicator valueReference="80"/>
     <EventIndicator valueReference="81"/>
+    <EventIndicator valueReference="82"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -10,6 +10,7 @@ use crate::model::{
     idx, ContactForces, Derived, Inputs, Lagrange8, ModelError, Outputs, Real, Robot, RobotParams,
     NX,
 };
+use crate::terrain::SoilForcing;
 use num_dual::Dual64;
 
 pub use self::variables::{DRIVE_MODES, LIFT_OFF, VARIABLES};
@@ -41,18 +42,57 @@ impl LiftOff {
 
 /// The FMU's parameters: the physics, how the FMU treats a loss of contact and inputs it
 /// cannot use.
-#[derive(Clone, Copy, PartialEq, Debug, Default)]
+#[derive(Clone, Copy, PartialEq, Debug)]
 pub struct FmuParams {
     pub physics: RobotParams,
     pub lift_off: LiftOff,
     pub invalid_inputs: InvalidInputs,
+    /// The built-in soil force on both wheels, added to the inputs F_A, F_B (off by default).
+    pub forcing: SoilForcing,
 }
+
+impl Default for FmuParams {
+    fn default() -> Self {
+        FmuParams {
+            physics: RobotParams::default(),
+            lift_off: LiftOff::default(),
+            invalid_inputs: InvalidInputs::default(),
+            forcing: BUILT_IN_FORCING_OFF,
+        }
+    }
+}
+
+/// The built-in forcing's defaults: the paper's frequencies, both amplitudes 0 (off).
+pub const BUILT_IN_FORCING_OFF: SoilForcing = SoilForcing {
+    delta1: 0.0,
+    omega1: 200.0,
+    delta2: [0.0; 2],
+    omega2: 300.0,
+    rho: 0.0,
+};
 
 /// The robot model as an FMU model.
 #[derive(Clone, Copy)]
 pub struct RobotFmu {
     pub robot: Robot,
     pub lift_off: LiftOff,
+    /// The built-in soil force, `None` when all its amplitudes are 0.
+    pub forcing: Option<SoilForcing>,
+}
+
+impl RobotFmu {
+    /// The inputs the equations see at a point: the FMU's inputs, with the built-in soil
+    /// force added to F_A and F_B (Sec. 5 of the paper: F_i = delta1 sin(omega1 t + rho) +
+    /// delta2_i sin(omega2 t + rho)).
+    #[inline]
+    pub fn inputs_at(&self, at: &At) -> Inputs<Real> {
+        let mut u = inputs_of(at.u);
+        if let Some(f) = &self.forcing {
+            u.f_a += f.force(0, at.t);
+            u.f_b += f.force(1, at.t);
+        }
+        u
+    }
 }
 
 /// Names of the wheels, in the order of the event indicators.
@@ -151,7 +191,7 @@ pub fn contact_dual(
     seed_x: &[f64],
     seed_u: &[f64],
 ) -> ContactForces<Dual64> {
-    let p = eval_dual(&f.robot, at.x, &inputs_of(at.u), seed_x, seed_u);
+    let p = eval_dual(&f.robot, at.x, &f.inputs_at(at), seed_x, seed_u);
     Lagrange8::new(&f.robot).contact_forces_along(
         &p.x,
         &p.dx,
@@ -270,15 +310,21 @@ impl FmuModel for RobotFmu {
     type Outputs = Outputs<Real>;
     type DualPoint = DualPoint;
     type Costly = ContactForces<Real>;
+    /// The built-in soil force depends on time.
+    const TIME_DEPENDENT: bool = true;
 
     fn info() -> &'static ModelInfo<Self> {
         &INFO
     }
 
     fn build(p: &FmuParams) -> Result<Self, ModelError> {
+        p.forcing.check()?;
+        let f = &p.forcing;
+        let on = f.delta1 != 0.0 || f.delta2 != [0.0; 2];
         Ok(RobotFmu {
             robot: Robot::new(p.physics)?,
             lift_off: p.lift_off,
+            forcing: on.then_some(p.forcing),
         })
     }
 
@@ -297,7 +343,6 @@ impl FmuModel for RobotFmu {
     fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
         p.invalid_inputs
     }
-
     fn check_inputs(u: &[f64]) -> Result<(), ModelError> {
         let inputs = inputs_of(u);
         inputs.check()?;
@@ -310,14 +355,14 @@ impl FmuModel for RobotFmu {
         let mut d = [0.0; NX];
         let derived = self
             .robot
-            .derivatives(&state_of(at.x), &inputs_of(at.u), &mut d)?;
+            .derivatives(&state_of(at.x), &self.inputs_at(at), &mut d)?;
         dx.copy_from_slice(&d);
         Ok(derived)
     }
 
     fn outputs(&self, at: &At, derived: &Derived<Real>) -> Outputs<Real> {
         self.robot
-            .outputs_with(&state_of(at.x), &inputs_of(at.u), derived)
+            .outputs_with(&state_of(at.x), &self.inputs_at(at), derived)
     }
 
     /// The floor's reactions (docs/MODEL.md §6b): about 80 evaluations of the derivatives (11 µs).
@@ -326,7 +371,7 @@ impl FmuModel for RobotFmu {
         at: &At,
         derived: &Derived<Real>,
     ) -> Result<ContactForces<Real>, ModelError> {
-        let (x, u) = (state_of(at.x), inputs_of(at.u));
+        let (x, u) = (state_of(at.x), self.inputs_at(at));
         let mut dx = [0.0; NX];
         self.robot.derivatives(&x, &u, &mut dx)?;
         Ok(Lagrange8::new(&self.robot).contact_forces_along(
@@ -338,7 +383,7 @@ impl FmuModel for RobotFmu {
     }
 
     fn eval_dual(&self, at: &At, seed_x: &[f64], seed_u: &[f64]) -> DualPoint {
-        eval_dual(&self.robot, at.x, &inputs_of(at.u), seed_x, seed_u)
+        eval_dual(&self.robot, at.x, &self.inputs_at(at), seed_x, seed_u)
     }
 
     fn dual_derivative(point: &DualPoint, i: usize) -> f64 {

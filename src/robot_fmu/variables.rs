@@ -612,4 +612,53 @@ pub static VARIABLES: &[V] = &[
         },
     ),
     crate::table_invalid_inputs!(FmuParams, invalid_inputs),
+    // The built-in soil force (Sec. 5 of the paper), appended last.
+    crate::table_param!(
+        FmuParams,
+        "delta1",
+        "N",
+        "Built-in soil force on both wheels, added to F_A and F_B: F_i = delta1 sin(omega1 t + \
+         rho) + delta2_i sin(omega2 t + rho); amplitude of the first harmonic (0 with delta2_A \
+         = delta2_B = 0: off)",
+        forcing.delta1
+    ),
+    crate::table_param!(
+        FmuParams,
+        "omega1",
+        "rad/s",
+        "Built-in soil force: angular frequency of the first harmonic",
+        forcing.omega1
+    ),
+    V::new(
+        "delta2_A",
+        "N",
+        "Built-in soil force: amplitude of the second harmonic on wheel A",
+        Access::Param {
+            get: |p: &FmuParams| p.forcing.delta2[0],
+            set: |p: &mut FmuParams, v: f64| p.forcing.delta2[0] = v,
+        },
+    ),
+    V::new(
+        "delta2_B",
+        "N",
+        "Built-in soil force: amplitude of the second harmonic on wheel B",
+        Access::Param {
+            get: |p: &FmuParams| p.forcing.delta2[1],
+            set: |p: &mut FmuParams, v: f64| p.forcing.delta2[1] = v,
+        },
+    ),
+    crate::table_param!(
+        FmuParams,
+        "omega2",
+        "rad/s",
+        "Built-in soil force: angular frequency of the second harmonic",
+        forcing.omega2
+    ),
+    crate::table_param!(
+        FmuParams,
+        "rho",
+        "rad",
+        "Built-in soil force: phase of both harmonics",
+        forcing.rho
+    ),
 ];

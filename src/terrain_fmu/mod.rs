@@ -8,7 +8,8 @@
 //! Model Exchange master locate where a force switches on or off.
 mod variables;
 
-use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, StructureSample};
+use crate::fmu::{At, DefaultExperiment, FmuModel, InvalidInputs, ModelInfo, StructureSample};
+use crate::fmu::{WithPolicy, INVALID_INPUTS_NAME, INVALID_INPUTS_TYPE};
 use crate::model::params_check::all_finite;
 use crate::model::ModelError;
 use crate::terrain::{forces, indicators, on_patch, TerrainParams};
@@ -21,6 +22,9 @@ pub const MODEL_IDENTIFIER: &str = "Terrain";
 
 /// Inputs: x_contact_A, y_contact_A, x_contact_B, y_contact_B.
 pub const NU: usize = 4;
+
+/// The FMU's parameters: the terrain's and the FMU's own `invalid_inputs`.
+pub type FmuParams = WithPolicy<TerrainParams>;
 
 /// The terrain as an FMU model (the checked parameters).
 #[derive(Clone, Copy)]
@@ -94,7 +98,7 @@ static INFO: ModelInfo<TerrainFmu> = ModelInfo {
     ],
     variables: VARIABLES,
     units: variables::UNITS,
-    enumerations: &[],
+    enumerations: &[INVALID_INPUTS_TYPE],
     arrays: variables::ARRAYS,
     experiment: DefaultExperiment {
         start_time: 0.0,
@@ -119,7 +123,7 @@ impl TerrainFmu {
 }
 
 impl FmuModel for TerrainFmu {
-    type Params = TerrainParams;
+    type Params = FmuParams;
     type Derived = ();
     type Outputs = TerrainOutputs<f64>;
     type DualPoint = DualPoint;
@@ -132,9 +136,13 @@ impl FmuModel for TerrainFmu {
         &INFO
     }
 
-    fn build(p: &TerrainParams) -> Result<Self, ModelError> {
-        p.validate()?;
-        Ok(TerrainFmu { params: *p })
+    fn build(p: &FmuParams) -> Result<Self, ModelError> {
+        p.model.validate()?;
+        Ok(TerrainFmu { params: p.model })
+    }
+
+    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
+        p.invalid_inputs
     }
 
     fn start_state(&self, _x: &mut [f64]) -> Result<(), ModelError> {
@@ -206,6 +214,10 @@ impl FmuModel for TerrainFmu {
 /// patches only): what an instance or a parameter set (`.ssv`) needs to be set to `p`.
 pub fn parameter_values(p: &TerrainParams) -> Vec<(&'static str, f64)> {
     use crate::fmu::Access;
+    let p = &FmuParams {
+        model: *p,
+        ..FmuParams::default()
+    };
     VARIABLES
         .iter()
         .enumerate()
@@ -213,8 +225,9 @@ pub fn parameter_values(p: &TerrainParams) -> Vec<(&'static str, f64)> {
             variables::ARRAYS
                 .iter()
                 .find_map(|g| g.index_of(*vr as u32))
-                .map_or(true, |k| k < p.n_patches)
+                .map_or(true, |k| k < p.model.n_patches)
         })
+        .filter(|(_, v)| v.name != INVALID_INPUTS_NAME)
         .filter_map(|(_, v)| match v.access {
             Access::Param { get, .. } => Some((v.name, get(p))),
             Access::Integer { get, .. } => Some((v.name, f64::from(get(p)))),

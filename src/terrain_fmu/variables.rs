@@ -1,8 +1,8 @@
 //! The one variable table of the terrain FMU.
-use super::{DualPoint, TerrainFmu, TerrainOutputs};
+use super::{DualPoint, FmuParams, TerrainFmu, TerrainOutputs};
 use crate::fmu::{unit, Access, ArrayGroup, Unit, Variable};
 use crate::model::Real;
-use crate::terrain::{TerrainParams, N_PATCH_MAX};
+use crate::terrain::N_PATCH_MAX;
 
 type V = Variable<TerrainFmu>;
 
@@ -62,7 +62,9 @@ macro_rules! output {
 }
 
 macro_rules! param {
-    ($($t:tt)*) => { $crate::table_param!(TerrainParams, $($t)*) };
+    ($name:literal, $unit:literal, $desc:literal, $($field:ident).+) => {
+        $crate::table_param!(FmuParams, $name, $unit, $desc, model.$($field).+)
+    };
 }
 
 /// The amplitude of the second harmonic on wheel `$w` (index `$i` of `delta2`).
@@ -73,8 +75,8 @@ macro_rules! delta2 {
             "N",
             concat!("Amplitude of the second harmonic on wheel ", $w),
             Access::Param {
-                get: |p: &TerrainParams| p.forcing.delta2[$i],
-                set: |p: &mut TerrainParams, v: Real| p.forcing.delta2[$i] = v,
+                get: |p: &FmuParams| p.model.forcing.delta2[$i],
+                set: |p: &mut FmuParams, v: Real| p.model.forcing.delta2[$i] = v,
             },
         )
     };
@@ -83,7 +85,7 @@ macro_rules! delta2 {
 /// The table: the given variables, then the bounds of each patch (k from 1, the structured
 /// naming of arrays).
 macro_rules! with_patches {
-    ([$($head:expr),* $(,)?] $($i:literal => $k:literal),* $(,)?) => {
+    ([$($head:expr),* $(,)?] $($i:literal => $k:literal),* ; [$($tail:expr),* $(,)?]) => {
         &[
             $($head,)*
             $(
@@ -92,6 +94,7 @@ macro_rules! with_patches {
                 with_patches!(@bound "y_min", $i, $k, y_min, "Lower y bound of patch "),
                 with_patches!(@bound "y_max", $i, $k, y_max, "Upper y bound of patch "),
             )*
+            $($tail,)*
         ]
     };
     (@bound $name:literal, $i:literal, $k:literal, $field:ident, $desc:literal) => {
@@ -100,8 +103,8 @@ macro_rules! with_patches {
             "m",
             concat!($desc, $k, " (floor frame)"),
             Access::Param {
-                get: |p: &TerrainParams| p.patches[$i].$field,
-                set: |p: &mut TerrainParams, v: Real| p.patches[$i].$field = v,
+                get: |p: &FmuParams| p.model.patches[$i].$field,
+                set: |p: &mut FmuParams, v: Real| p.model.patches[$i].$field = v,
             },
         )
     };
@@ -142,10 +145,10 @@ pub static VARIABLES: &[V] = with_patches!([
         "",
         "Number of patches in use (1 .. 16)",
         Access::Integer {
-            get: |p: &TerrainParams| p.n_patches as i32,
-            set: |p: &mut TerrainParams, v: i32| {
+            get: |p: &FmuParams| p.model.n_patches as i32,
+            set: |p: &mut FmuParams, v: i32| {
                 if (1..=N_PATCH_MAX as i32).contains(&v) {
-                    p.n_patches = v as usize;
+                    p.model.n_patches = v as usize;
                     Ok(())
                 } else {
                     Err(format!("must be in 1 .. {N_PATCH_MAX}"))
@@ -162,5 +165,7 @@ pub static VARIABLES: &[V] = with_patches!([
     param!("rho", "rad", "Phase of both harmonics", forcing.rho),
 ] 0 => "1", 1 => "2", 2 => "3", 3 => "4", 4 => "5", 5 => "6", 6 => "7", 7 => "8",
     8 => "9", 9 => "10", 10 => "11", 11 => "12", 12 => "13", 13 => "14", 14 => "15",
-    15 => "16",
+    15 => "16";
+    // Appended after the patches, so earlier value references stay.
+    [crate::table_invalid_inputs!(FmuParams, invalid_inputs)]
 );
