@@ -1165,10 +1165,9 @@ fn the_heater_holds_a_value_outside_the_declared_range_that_its_model_would_take
         let start = get();
         assert_eq!(h2::fmi2SetReal(c, &l1, 1, &-0.01), fmi2Status::fmi2Warning);
         assert_eq!(get(), start);
-        assert!(log
-            .borrow()
-            .iter()
-            .any(|r| r.message.contains("L1_A = -0.01 is outside its physical range")));
+        assert!(log.borrow().iter().any(|r| r
+            .message
+            .contains("L1_A = -0.01 is outside its physical range")));
         assert_eq!(h2::fmi2SetReal(c, &l1, 1, &0.02), ok);
         assert_eq!(get(), 0.02);
         h2::fmi2FreeInstance(c);

@@ -151,6 +151,74 @@ fn model_exchange_and_co_simulation_agree_on_the_forced_robot() {
     assert!(coarse / fine > 30.0, "{coarse} -> {fine}: not second order");
 }
 
+/// The robot's built-in soil force (parameters delta1 .. rho) is the forcing the master
+/// drives through the inputs F_A, F_B: bit for bit in Model Exchange (the same numbers at
+/// the same times); in Co-Simulation it is exact within every step, where the inputs can
+/// only be ramped, so at a 1 ms communication step (a fifth of a period of the 300 rad/s
+/// harmonic) it agrees with Model Exchange to the solver's tolerance, the ramped inputs not
+/// at all.
+#[test]
+fn the_built_in_soil_force_is_the_forcing_through_the_inputs() {
+    let common = "stop_time = 0.2\noutput_interval = 0.01\nrtol = 1e-9\natol = 1e-11\n\
+                  [inputs]\nv_ref = 2.0\n";
+    let inputs = scenario(&format!(
+        "{common}[forcing]\nwhere = \"always\"\ndelta2_A = 0.5\ndelta2_B = 1.5\nrho = 0.3\n"
+    ));
+    let mut built_in = scenario(common);
+    for (k, v) in [
+        ("delta1", 10.0),
+        ("delta2_A", 0.5),
+        ("delta2_B", 1.5),
+        ("rho", 0.3),
+    ] {
+        built_in.set_parameter(k, v);
+    }
+    let (me_inputs, me_built_in) = (
+        run(&inputs, Interface::ModelExchange),
+        run(&built_in, Interface::ModelExchange),
+    );
+    let fa = me_built_in.trajectory.column("F_A").unwrap();
+    assert!(fa.iter().all(|f| *f == 0.0), "the input F_A stays 0");
+    let states = ["R_A", "R_B", "R_A_dot", "R_B_dot", "x", "y", "Phi", "v"];
+    for n in states {
+        assert_eq!(gap(&me_inputs, &me_built_in, n), 0.0, "{n}");
+    }
+    assert_eq!(
+        me_inputs.stats.evaluations, me_built_in.stats.evaluations,
+        "the same steps"
+    );
+    let forced = gap(
+        &me_built_in,
+        &run(&scenario(common), Interface::ModelExchange),
+        "R_A",
+    );
+    assert!(
+        forced > 1e-5,
+        "the built-in force moves the wheel ({forced} m)"
+    );
+    let cs = |sc: &Scenario, h: f64| {
+        let r = master::run(
+            fmu(),
+            sc,
+            RunOptions {
+                interface: Interface::CoSimulation,
+                communication_step: Some(h),
+                ..RunOptions::default()
+            },
+        );
+        assert!(r.failed.is_none(), "{:?}", r.failed);
+        states
+            .iter()
+            .map(|n| gap(&me_built_in, &r, n))
+            .fold(0.0, f64::max)
+    };
+    let (ramped, exact) = (cs(&inputs, 1e-3), cs(&built_in, 1e-3));
+    eprintln!("CS at h = 1 ms against ME: inputs ramped {ramped:e}, built-in {exact:e}");
+    // The largest gap is in the rates R_dot (m/s), at the CS solver's tolerance.
+    assert!(exact < 1e-4, "built-in forcing in CS: {exact}");
+    assert!(ramped > 1e4 * exact, "{ramped} vs {exact}");
+}
+
 /// The sections of a run sample the state at multiples of the section period.
 #[test]
 fn poincare_sections_sample_the_trajectory_at_the_period() {

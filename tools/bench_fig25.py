@@ -1,11 +1,17 @@
-"""10 s of the Fig. 25 forcing at rtol 1e-10, side by side in one run: the runner's Model
-Exchange master (forcing analytic, inside the right-hand side), the same through the FMU's
-Co-Simulation interface, and fmpy's CVode on the same FMU and tolerance. fmpy takes the
-forcing as a table and sets inputs at output points and inside CVode's root function (the FMU
-has event indicators), never in the right-hand side, so its forcing jumps at CVode's step
-ends: measured, CVode stops with "mxstep steps taken" after about 0.1 ms at rtol 1e-10 (also
-1e-9 and 1e-8), whatever the output interval (README, "Using the FMU in fmpy").
-So fmpy runs only with --fmpy-output H. Prints wall times and the ratios.
+"""10 s of the Fig. 25 forcing at rtol 1e-10, side by side in one run, the forcing given two
+ways:
+
+* as the inputs F_A, F_B: the runner's Model Exchange master (forcing analytic, set at every
+  evaluation) and the FMU's Co-Simulation interface (inputs ramped over each step);
+* built into the FMU (its parameters delta1, delta2_A, delta2_B; omega1, omega2, rho at the
+  paper's values): the runner's ME master (bit for bit the run above) and CS (exact within
+  steps), and fmpy's CVode on the same FMU and tolerance, which then integrates the same ODE.
+
+fmpy cannot follow the forcing as an input: it sets inputs at output points and inside
+CVode's root function (the FMU has event indicators), never in the right-hand side, so the
+forcing jumps at CVode's step ends and CVode stops with "mxstep steps taken" after about
+0.1 ms at rtol 1e-10 (README, "Using the FMU in fmpy"); --fmpy-input H tries that too.
+Prints wall times and the ratios.
 
     .venv/bin/python tools/bench_fig25.py [--repeat 3]
 
@@ -28,15 +34,25 @@ RUNNER = ROOT / "target" / "release" / "origami-robot"
 STOP, RTOL = 10.0, 1e-10
 
 
-def scenario(folder: Path) -> Path:
+# The Fig. 25 forcing as the FMU's parameters (omega1 = 200, omega2 = 300 rad/s and rho = 0
+# are their defaults).
+BUILT_IN = {"delta1": 10.0, "delta2_A": 0.5, "delta2_B": 1.5}
+
+
+def scenario(folder: Path, built_in: bool = False) -> Path:
     text = (ROOT / "scenarios" / "fig25.toml").read_text()
+    if built_in:
+        head, rest = text.split("[forcing]")
+        text = head + "[" + rest.split("\n[", 1)[1]
+        text = text.replace("[parameters]\n", "[parameters]\n" + "".join(
+            f"{k} = {v}\n" for k, v in BUILT_IN.items()))
     for old, new in [("name = \"fig25\"", "name = \"fig25_10s\"\noutputs = [\"x_G\", \"y_G\", \"Phi\", \"R_A\", \"R_B\"]"),
                      ("stop_time = 60.0", f"stop_time = {STOP}"), ("rtol = 1e-8", f"rtol = {RTOL}"),
                      ("atol = 1e-10", f"atol = {RTOL * 1e-2}"), ("lyapunov = true", "lyapunov = false"),
                      ("drive_mode = 2", "drive_mode = 2\nlift_off = 1")]:
         assert old in text, old
         text = text.replace(old, new)
-    path = folder / "fig25_10s.toml"
+    path = folder / ("fig25_10s_built_in.toml" if built_in else "fig25_10s.toml")
     path.write_text(text)
     return path
 
@@ -49,14 +65,19 @@ def runner(path: Path, folder: Path, *extra: str) -> float:
     return float(line.split("=")[1].split()[0])
 
 
-def fmpy_cvode(h: float) -> float:
+def fmpy_cvode(h: float, built_in: bool) -> float:
+    """fmpy's CVode at RTOL with outputs every h, the forcing built in or as an input table."""
     from fmpy import simulate_fmu
 
-    t = np.arange(0.0, STOP + 1e-4, 1e-4)
-    force = lambda d2: 10.0 * np.sin(200.0 * t) + d2 * np.sin(300.0 * t)
-    signal = np.array(list(zip(t, force(0.5), force(1.5))),
-                      dtype=[("time", np.float64), ("F_A", np.float64), ("F_B", np.float64)])
     start = {"drive_mode": 2, "lift_off": 1, "xi": 1.0, "v": 2.0, "v_ref": 2.0}
+    signal = None
+    if built_in:
+        start.update(BUILT_IN)
+    else:
+        t = np.arange(0.0, STOP + 1e-4, 1e-4)
+        force = lambda d2: 10.0 * np.sin(200.0 * t) + d2 * np.sin(300.0 * t)
+        signal = np.array(list(zip(t, force(0.5), force(1.5))),
+                          dtype=[("time", np.float64), ("F_A", np.float64), ("F_B", np.float64)])
     t0 = time.perf_counter()
     simulate_fmu(str(FMU), fmi_type="ModelExchange", solver="CVode", stop_time=STOP,
                  relative_tolerance=RTOL, output_interval=h, start_values=start, input=signal,
@@ -67,27 +88,37 @@ def fmpy_cvode(h: float) -> float:
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--fmpy-output", type=float, default=None,
-                    help="also run fmpy's CVode with this output interval [s]")
+    ap.add_argument("--fmpy-output", type=float, default=2e-3,
+                    help="output interval of fmpy's CVode run [s] (default: Fig. 25's 2 ms)")
+    ap.add_argument("--fmpy-input", type=float, default=None,
+                    help="also try fmpy's CVode with the forcing as an input table, outputs "
+                         "every H s")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         folder = Path(d)
-        sc = scenario(folder)
-        best = lambda f: min(f() for _ in range(args.repeat))
-        me = best(lambda: runner(sc, folder))
-        cs = best(lambda: runner(sc, folder, "--cs"))
-        cv = None
-        if args.fmpy_output:
+        sc, sc_b = scenario(folder), scenario(folder, built_in=True)
+        runs = {
+            "runner ME, forcing as inputs": lambda: runner(sc, folder),
+            "runner CS, forcing as inputs": lambda: runner(sc, folder, "--cs"),
+            "runner ME, forcing built in": lambda: runner(sc_b, folder),
+            "runner CS, forcing built in": lambda: runner(sc_b, folder, "--cs"),
+            "fmpy CVode, forcing built in": lambda: fmpy_cvode(args.fmpy_output, True),
+        }
+        times = {k: [] for k in runs}
+        for _ in range(args.repeat):  # interleaved, best of each
+            for k, f in runs.items():
+                times[k].append(f())
+        if args.fmpy_input:
             try:
-                cv = fmpy_cvode(args.fmpy_output)
+                fmpy_cvode(args.fmpy_input, False)
+                print("fmpy CVode with the forcing as an input ran")
             except RuntimeError as e:
-                print(f"fmpy CVode failed: {e}")
-    print(f"10 s of Fig. 25 at rtol {RTOL}, best of {args.repeat}:")
-    print(f"  runner, Model Exchange master : {me:.3f} s")
-    print(f"  runner, FMU's Co-Simulation   : {cs:.3f} s (ratio to ME {cs / me:.2f})")
-    if cv is not None:
-        print(f"  fmpy CVode (same FMU)         : {cv:.3f} s")
-        print(f"  ratios: fmpy CVode / ME master = {cv / me:.1f}, fmpy CVode / CS = {cv / cs:.1f}")
+                print(f"fmpy CVode with the forcing as an input failed: {e}")
+    best = {k: min(v) for k, v in times.items()}
+    cv = best["fmpy CVode, forcing built in"]
+    print(f"10 s of Fig. 25 at rtol {RTOL}, best of {args.repeat} (interleaved):")
+    for k, t in best.items():
+        print(f"  {k:30s}: {t:7.3f} s   fmpy CVode / this = {cv / t:6.1f}")
     return 0
 
 

@@ -88,8 +88,9 @@ impl RobotFmu {
     pub fn inputs_at(&self, at: &At) -> Inputs<Real> {
         let mut u = inputs_of(at.u);
         if let Some(f) = &self.forcing {
-            u.f_a += f.force(0, at.t);
-            u.f_b += f.force(1, at.t);
+            let [f_a, f_b] = f.forces(at.t);
+            u.f_a += f_a;
+            u.f_b += f_b;
         }
         u
     }

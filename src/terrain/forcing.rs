@@ -37,6 +37,18 @@ impl SoilForcing {
             + self.delta2[wheel] * (self.omega2 * t + self.rho).sin()
     }
 
+    /// The forces on both wheels at time t [N], each harmonic's sine computed once: the
+    /// same numbers as [`SoilForcing::force`] for wheels 0 and 1.
+    #[inline]
+    pub fn forces(&self, t: Real) -> [Real; 2] {
+        let s1 = (self.omega1 * t + self.rho).sin();
+        let s2 = (self.omega2 * t + self.rho).sin();
+        [
+            self.delta1 * s1 + self.delta2[0] * s2,
+            self.delta1 * s1 + self.delta2[1] * s2,
+        ]
+    }
+
     /// Every number finite, or the error naming the first that is not.
     pub fn check(&self) -> Result<(), ModelError> {
         super::finite_parameters([
@@ -47,5 +59,27 @@ impl SoilForcing {
             ("omega2", self.omega2),
             ("rho", self.rho),
         ])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_wheels_at_once_are_each_wheel_bit_for_bit() {
+        let f = SoilForcing {
+            delta1: 10.0,
+            delta2: [0.5, 1.5],
+            rho: 0.7,
+            ..SoilForcing::default()
+        };
+        for k in 0..1000 {
+            let t = 0.0137 * f64::from(k);
+            let both = f.forces(t);
+            assert_eq!(both[0].to_bits(), f.force(0, t).to_bits(), "t = {t}");
+            assert_eq!(both[1].to_bits(), f.force(1, t).to_bits(), "t = {t}");
+        }
+        assert_ne!(f.forces(1.0)[0], f.forces(1.0)[1]);
     }
 }
