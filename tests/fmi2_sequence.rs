@@ -109,6 +109,21 @@ impl Fmu {
         unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
     }
 
+    /// Every input of the robot from `u`.
+    fn set_inputs(&self, u: &Inputs<f64>) {
+        for (name, v) in [
+            ("T_A", u.t_a),
+            ("T_B", u.t_b),
+            ("tau_A", u.tau_a),
+            ("tau_B", u.tau_b),
+            ("F_A", u.f_a),
+            ("F_B", u.f_b),
+            ("v_ref", u.v_ref),
+        ] {
+            assert_eq!(self.set_real(name, v), fmi2OK, "{name}");
+        }
+    }
+
     fn get_real(&self, name: &str) -> (fmi2Status, f64) {
         let vr = vr_of(name).unwrap();
         let mut v = f64::NAN;
@@ -698,6 +713,50 @@ fn parameters_only_before_initialization_ends_and_states_keep_their_start() {
     assert!((f.real("T_A_austenite") - ta).abs() < 1e-9 * ta);
 }
 
+/// With the built-in soil force on, the derivatives at a new time are the model's with
+/// F_i(t) = delta1 sin(omega1 t + rho) + delta2_i sin(omega2 t + rho) added to the inputs,
+/// bit for bit, and fmi2SetTime alone makes the FMU evaluate again.
+#[test]
+fn the_built_in_soil_force_follows_fmi2_set_time() {
+    let f = Fmu::new("forced");
+    let (d1, d2a, d2b, rho) = (10.0, 0.5, 1.5, 0.3);
+    for (name, v) in [
+        ("delta1", d1),
+        ("delta2_A", d2a),
+        ("delta2_B", d2b),
+        ("rho", rho),
+    ] {
+        assert_eq!(f.set_real(name, v), fmi2OK);
+    }
+    f.to_continuous();
+    let robot = default_robot();
+    let pts = sample_points(&robot, 1, 7);
+    let (x, u) = pts[0];
+    assert_eq!(f.set_states(&x), fmi2OK);
+    f.set_inputs(&u);
+    let mut last = None;
+    for t in [0.0, 0.25, 0.2500001] {
+        unsafe { assert_eq!(fmi2SetTime(f.c, t), fmi2OK) };
+        let (e0, _) = unsafe { evaluation_counts(f.c) }.unwrap();
+        let (s, dx) = f.derivatives();
+        assert_eq!(s, fmi2OK);
+        assert_eq!(
+            unsafe { evaluation_counts(f.c) }.unwrap().0,
+            e0 + 1,
+            "t = {t}"
+        );
+        let (s1, s2) = ((200.0 * t + rho).sin(), (300.0 * t + rho).sin());
+        let mut forced = u;
+        forced.f_a += d1 * s1 + d2a * s2;
+        forced.f_b += d1 * s1 + d2b * s2;
+        let mut expected = [0.0; NX];
+        robot.derivatives(&x, &forced, &mut expected).unwrap();
+        assert_eq!(dx, expected, "t = {t}");
+        assert_ne!(Some(dx), last, "the force changed between the times");
+        last = Some(dx);
+    }
+}
+
 #[test]
 fn derivatives_and_outputs_match_the_model_and_are_cached() {
     let f = Fmu::new("cache");
@@ -707,17 +766,7 @@ fn derivatives_and_outputs_match_the_model_and_are_cached() {
     let pts = sample_points(&robot, 1, 5);
     let (x, u) = pts[0];
     assert_eq!(f.set_states(&x), fmi2OK);
-    for (name, v) in [
-        ("T_A", u.t_a),
-        ("T_B", u.t_b),
-        ("tau_A", u.tau_a),
-        ("tau_B", u.tau_b),
-        ("F_A", u.f_a),
-        ("F_B", u.f_b),
-        ("v_ref", u.v_ref),
-    ] {
-        assert_eq!(f.set_real(name, v), fmi2OK);
-    }
+    f.set_inputs(&u);
     let (e0, o0) = unsafe { evaluation_counts(f.c) }.unwrap();
     let (s, dx) = f.derivatives();
     assert_eq!(s, fmi2OK);

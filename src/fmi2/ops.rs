@@ -311,7 +311,7 @@ impl<M: FmuModel> Instance<M> {
             self.time = t;
             // Autonomous models keep their cached results; a model with time events or
             // time-dependent equations is re-evaluated.
-            if M::info().nd > 0 || M::TIME_DEPENDENT {
+            if M::info().nd > 0 || self.model.as_ref().is_some_and(M::depends_on_time) {
                 self.invalidate();
             }
         }

@@ -26,11 +26,6 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// computed only when one of them is requested (`()` for a model without).
     type Costly: Copy;
 
-    /// Whether the equations depend on time explicitly, not only through the states and
-    /// inputs (the terrain's soil force): a new time then invalidates what was computed at
-    /// the old one, as it does for a sampled model.
-    const TIME_DEPENDENT: bool = false;
-
     /// The model's description: identifier, GUID, variable table, units, experiment.
     fn info() -> &'static ModelInfo<Self>;
 
@@ -78,6 +73,13 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// with `dependenciesKind="dependent"`.
     fn declared_dependencies() -> &'static [(&'static str, &'static [&'static str])] {
         &[]
+    }
+
+    /// Whether the equations depend on time explicitly, not only through the states and
+    /// inputs (a soil force): a new time then invalidates what was computed at the old one,
+    /// as it does for a sampled model.
+    fn depends_on_time(&self) -> bool {
+        false
     }
 
     /// The next time event after the discrete states `disc` (a sampled controller), if any.

@@ -311,8 +311,6 @@ impl FmuModel for RobotFmu {
     type Outputs = Outputs<Real>;
     type DualPoint = DualPoint;
     type Costly = ContactForces<Real>;
-    /// The built-in soil force depends on time.
-    const TIME_DEPENDENT: bool = true;
 
     fn info() -> &'static ModelInfo<Self> {
         &INFO
@@ -343,6 +341,11 @@ impl FmuModel for RobotFmu {
 
     fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
         p.invalid_inputs
+    }
+
+    /// With the built-in soil force the equations depend on time.
+    fn depends_on_time(&self) -> bool {
+        self.forcing.is_some()
     }
     fn check_inputs(u: &[f64]) -> Result<(), ModelError> {
         let inputs = inputs_of(u);

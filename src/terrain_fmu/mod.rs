@@ -129,9 +129,6 @@ impl FmuModel for TerrainFmu {
     type DualPoint = DualPoint;
     type Costly = ();
 
-    /// F = delta1 sin(omega1 t + rho) + ...: the outputs change with time alone.
-    const TIME_DEPENDENT: bool = true;
-
     fn info() -> &'static ModelInfo<Self> {
         &INFO
     }
@@ -143,6 +140,11 @@ impl FmuModel for TerrainFmu {
 
     fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
         p.invalid_inputs
+    }
+
+    /// F = delta1 sin(omega1 t + rho) + ...: the outputs change with time alone.
+    fn depends_on_time(&self) -> bool {
+        true
     }
 
     fn start_state(&self, _x: &mut [f64]) -> Result<(), ModelError> {
