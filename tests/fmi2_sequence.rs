@@ -718,42 +718,51 @@ fn parameters_only_before_initialization_ends_and_states_keep_their_start() {
 /// bit for bit, and fmi2SetTime alone makes the FMU evaluate again.
 #[test]
 fn the_built_in_soil_force_follows_fmi2_set_time() {
-    let f = Fmu::new("forced");
-    let (d1, d2a, d2b, rho) = (10.0, 0.5, 1.5, 0.3);
-    for (name, v) in [
-        ("delta1", d1),
-        ("delta2_A", d2a),
-        ("delta2_B", d2b),
-        ("rho", rho),
-    ] {
-        assert_eq!(f.set_real(name, v), fmi2OK);
-    }
-    f.to_continuous();
     let robot = default_robot();
     let pts = sample_points(&robot, 1, 7);
     let (x, u) = pts[0];
-    assert_eq!(f.set_states(&x), fmi2OK);
-    f.set_inputs(&u);
-    let mut last = None;
-    for t in [0.0, 0.25, 0.2500001] {
-        unsafe { assert_eq!(fmi2SetTime(f.c, t), fmi2OK) };
-        let (e0, _) = unsafe { evaluation_counts(f.c) }.unwrap();
-        let (s, dx) = f.derivatives();
-        assert_eq!(s, fmi2OK);
-        assert_eq!(
-            unsafe { evaluation_counts(f.c) }.unwrap().0,
-            e0 + 1,
-            "t = {t}"
-        );
-        let (s1, s2) = ((200.0 * t + rho).sin(), (300.0 * t + rho).sin());
-        let mut forced = u;
-        forced.f_a += d1 * s1 + d2a * s2;
-        forced.f_b += d1 * s1 + d2b * s2;
-        let mut expected = [0.0; NX];
-        robot.derivatives(&x, &forced, &mut expected).unwrap();
-        assert_eq!(dx, expected, "t = {t}");
-        assert_ne!(Some(dx), last, "the force changed between the times");
-        last = Some(dx);
+    // Either harmonic alone turns the force on.
+    for (d1, d2a, d2b, rho) in [
+        (10.0, 0.0, 0.0, 0.3),
+        (0.0, 0.5, 1.5, 0.0),
+        (10.0, 0.5, 1.5, 0.3),
+    ] {
+        let f = Fmu::new("forced");
+        for (name, v) in [
+            ("delta1", d1),
+            ("delta2_A", d2a),
+            ("delta2_B", d2b),
+            ("rho", rho),
+        ] {
+            assert_eq!(f.set_real(name, v), fmi2OK);
+        }
+        f.to_continuous();
+        assert_eq!(f.set_states(&x), fmi2OK);
+        f.set_inputs(&u);
+        let mut last = None;
+        for t in [0.0, 0.25, 0.2500001] {
+            unsafe { assert_eq!(fmi2SetTime(f.c, t), fmi2OK) };
+            let (e0, _) = unsafe { evaluation_counts(f.c) }.unwrap();
+            let (s, dx) = f.derivatives();
+            assert_eq!(s, fmi2OK);
+            assert_eq!(
+                unsafe { evaluation_counts(f.c) }.unwrap().0,
+                e0 + 1,
+                "t = {t}"
+            );
+            let (s1, s2) = ((200.0 * t + rho).sin(), (300.0 * t + rho).sin());
+            let mut forced = u;
+            forced.f_a += d1 * s1 + d2a * s2;
+            forced.f_b += d1 * s1 + d2b * s2;
+            let mut expected = [0.0; NX];
+            robot.derivatives(&x, &forced, &mut expected).unwrap();
+            assert_eq!(
+                dx, expected,
+                "t = {t}, delta1 = {d1}, delta2 = {d2a}, {d2b}"
+            );
+            assert_ne!(Some(dx), last, "the force changed between the times");
+            last = Some(dx);
+        }
     }
 }
 
