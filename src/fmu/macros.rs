@@ -59,3 +59,29 @@ macro_rules! table_invalid_inputs {
         )
     };
 }
+
+/// `table_count!(Params, "name", "description", MAX, field.path)`: an integer parameter in
+/// 1 ..= MAX stored as a `usize` at `field.path` (how many entries of a fixed-size array are
+/// used).
+#[macro_export]
+macro_rules! table_count {
+    ($params:ty, $name:literal, $desc:literal, $max:expr, $($field:ident).+) => {
+        $crate::fmu::Variable::new(
+            $name,
+            "",
+            $desc,
+            $crate::fmu::Access::Integer {
+                get: |p: &$params| p.$($field).+ as i32,
+                set: |p: &mut $params, v: i32| {
+                    if (1..=$max as i32).contains(&v) {
+                        p.$($field).+ = v as usize;
+                        Ok(())
+                    } else {
+                        Err(format!("must be in 1 .. {}", $max))
+                    }
+                },
+                enumeration: None,
+            },
+        )
+    };
+}

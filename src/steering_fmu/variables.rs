@@ -159,22 +159,12 @@ pub static VARIABLES: &[V] = with_waypoints!([
     ),
     held("yaw_rate", disc::YAW_RATE, "rad/s", "Filtered yaw rate"),
     param!("T_s", "s", "Sample period", t_s),
-    V::new(
+    crate::table_count!(
+        FmuParams,
         "n_wp",
-        "",
         "Number of waypoints in use (1 .. 32)",
-        Access::Integer {
-            get: |p: &FmuParams| p.model.n_wp as i32,
-            set: |p: &mut FmuParams, v: i32| {
-                if (1..=N_WP_MAX as i32).contains(&v) {
-                    p.model.n_wp = v as usize;
-                    Ok(())
-                } else {
-                    Err(format!("must be in 1 .. {N_WP_MAX}"))
-                }
-            },
-            enumeration: None,
-        },
+        N_WP_MAX,
+        model.n_wp
     ),
     param!("r_accept", "m", "A waypoint counts as reached within this distance", r_accept),
     param!(

@@ -140,22 +140,12 @@ pub static VARIABLES: &[V] = with_patches!([
         "1 while the contact point of wheel B is on a patch, else 0",
         |o| o.on_b
     ),
-    V::new(
+    crate::table_count!(
+        FmuParams,
         "n_patches",
-        "",
         "Number of patches in use (1 .. 16)",
-        Access::Integer {
-            get: |p: &FmuParams| p.model.n_patches as i32,
-            set: |p: &mut FmuParams, v: i32| {
-                if (1..=N_PATCH_MAX as i32).contains(&v) {
-                    p.model.n_patches = v as usize;
-                    Ok(())
-                } else {
-                    Err(format!("must be in 1 .. {N_PATCH_MAX}"))
-                }
-            },
-            enumeration: None,
-        },
+        N_PATCH_MAX,
+        model.n_patches
     ),
     param!("delta1", "N", "Amplitude of the first harmonic of the soil force", forcing.delta1),
     param!("omega1", "rad/s", "Angular frequency of the first harmonic", forcing.omega1),
