@@ -286,16 +286,10 @@ impl SystemSpec {
     /// placeholder before the first step (fmpy's `simulate_ssp` sets every connector to 0.0)
     /// gets that step run on the input's start value and a logged warning, not an error.
     pub fn hold_invalid_inputs(self) -> Self {
-        let name = crate::fmu::INVALID_INPUTS_NAME;
-        let names: Vec<String> = self
-            .components
-            .iter()
-            .map(|c| c.name.clone())
-            .filter(|c| !self.parameters.iter().any(|(k, v, _)| k == c && v == name))
-            .collect();
-        names
-            .iter()
-            .fold(self, |spec, c| spec.set(c, &[(name, HOLD)]))
+        let names: Vec<String> = self.components.iter().map(|c| c.name.clone()).collect();
+        names.iter().fold(self, |spec, c| {
+            spec.set(c, &[(crate::fmu::INVALID_INPUTS_NAME, HOLD)])
+        })
     }
 
     /// Add `resources/<name>` to the archive.
@@ -1053,7 +1047,7 @@ pub fn open_loop_fig11() -> SystemSpec {
         .expose("heater", &["T_A", "T_B", "P_el"])
         .record("robot", &["R_A", "R_B"])
         .file("currents.csv", fig11_currents_csv().into_bytes());
-    robot_speed_driven(spec).hold_invalid_inputs()
+    robot_speed_driven(spec)
 }
 
 /// Closed loop: controller → heater → robot → controller, following `waypoints`.
@@ -1096,7 +1090,7 @@ pub fn closed_loop(
         .iter()
         .map(|(k, v)| (k.as_str(), v.as_str()))
         .collect();
-    spec.set("controller", &refs).hold_invalid_inputs()
+    spec.set("controller", &refs)
 }
 
 /// The counter-clockwise square of side 16 m, one lap (about 35 s).
@@ -1182,17 +1176,21 @@ pub fn closed_loop_patches() -> SystemSpec {
         })
         .collect();
     let refs: Vec<(&str, &str)> = values.iter().map(|(k, v)| (*k, v.as_str())).collect();
-    spec.set("terrain", &refs).hold_invalid_inputs()
+    spec.set("terrain", &refs)
 }
 
-/// Every system `cargo run --release --bin build-systems` writes.
+/// Every system `cargo run --release --bin build-systems` writes, each component with
+/// `invalid_inputs = hold` (see [`SystemSpec::hold_invalid_inputs`]).
 pub fn project_systems() -> Vec<SystemSpec> {
-    vec![
+    [
         open_loop_fig11(),
         closed_loop_square(),
         closed_loop_slalom(),
         closed_loop_patches(),
     ]
+    .into_iter()
+    .map(SystemSpec::hold_invalid_inputs)
+    .collect()
 }
 
 #[cfg(test)]
