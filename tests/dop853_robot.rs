@@ -81,3 +81,72 @@ fn fig25_with_both_pairs() {
     // At the scenario's own tolerance (1e-8) the master keeps the 5(4) pair.
     assert_eq!(origami_robot::integrate::method_for(1e-8), Method::Dopri5);
 }
+
+/// `method = "dop853"` in a scenario file: the master's runs take the 8th-order pair at the
+/// scenario's own 1e-8, where the tolerance alone picks the 5(4) pair: the states of a run
+/// equal those of DOP853 set by hand above, bit for bit, and differ from the 5(4) pair's.
+#[test]
+fn a_scenario_names_its_integrator() {
+    use origami_robot::master::run::{run as run_scenario, RunOptions};
+    let text = std::fs::read_to_string("scenarios/fig25.toml").unwrap();
+    let text = text.replacen("rtol = 1e-8", "rtol = 1e-8\nmethod = \"dop853\"", 1);
+    let mut sc = Scenario::parse(&text).unwrap();
+    assert_eq!(sc.method, Some(Method::Dop853));
+    assert_eq!(sc.integrator(), Method::Dop853);
+    sc.set_parameter("lift_off", 1.0);
+    // 0.1 s recorded; the analysis (sections, twin) is not what is compared.
+    sc.stop_time = 0.1;
+    sc.window_end = 0.1;
+    sc.lyapunov = false;
+    sc.sections = false;
+    let r = run_scenario(fmu(), &sc, RunOptions::default());
+    assert!(r.failed.is_none(), "{:?}", r.failed);
+    let names = [
+        "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+    ];
+    let cols: Vec<Vec<f64>> = names
+        .iter()
+        .map(|n| r.trajectory.column(n).unwrap())
+        .collect();
+    // Row 0 is t = 0; rows k = 1.. are the output points k * 2 ms.
+    let states: Vec<f64> = (1..cols[0].len())
+        .flat_map(|k| cols.iter().map(move |c| c[k]))
+        .collect();
+    // The same run by hand: the method given to the master in its options.
+    let by_hand = |method: Option<Method>| {
+        let mut sys = scenario_system(fmu(), &sc, Interface::ModelExchange).unwrap();
+        initialize(&mut sys, 0.0, sc.stop_time, None).unwrap();
+        let options = Options {
+            rtol: sc.rtol,
+            atol: sc.atol,
+            h_init: 1e-5,
+            h_max: 2e-3,
+            method,
+            ..Options::default()
+        };
+        let mut sim = MeSim::new(sys, 0.0, sc.stop_time, options).unwrap();
+        assert_eq!(sim.ig.method(), method.unwrap_or(Method::Dopri5));
+        let mut x = Vec::new();
+        for k in 1..=50 {
+            sim.advance_to(k as f64 * sc.output_interval).unwrap();
+            x.extend_from_slice(&sim.x);
+        }
+        x
+    };
+    let dop853 = by_hand(Some(Method::Dop853));
+    assert_eq!(states.len(), dop853.len());
+    assert!(
+        states
+            .iter()
+            .zip(&dop853)
+            .all(|(a, b)| a.to_bits() == b.to_bits()),
+        "the scenario's run is not DOP853's (gap {:e})",
+        gap(&states, &dop853)
+    );
+    // The two pairs agree to the tolerance, not bit for bit.
+    let g = gap(&states, &by_hand(None));
+    assert!(g > 0.0 && g < 1e-6, "{g:e}");
+    // Without the key: the 5(4) pair.
+    sc.method = None;
+    assert_eq!(sc.integrator(), Method::Dopri5);
+}

@@ -585,6 +585,20 @@ fn the_tolerance_picks_the_method() {
     assert_eq!(ig.stats().rejected, stats.rejected);
     assert_eq!(ig.stats().evaluations - before, 1 + 12 * steps);
     assert!((x[0] - 2f64.cos()).abs() < 1e-8);
+    // A method named in the options is kept whatever the tolerance.
+    for m in [Method::Dopri5, Method::Dop853] {
+        let named = |rtol| Options {
+            rtol,
+            method: Some(m),
+            ..loose
+        };
+        let mut ig =
+            Integrator::for_tolerance(2, named(if m == Method::Dopri5 { 1e-12 } else { 1e-6 }));
+        assert_eq!(ig.method(), m);
+        assert!(!ig.set_tolerances(1e-4, 1e-6));
+        assert!(!ig.set_tolerances(1e-12, 1e-14));
+        assert_eq!(ig.method(), m);
+    }
 }
 
 /// Breakpoints a few ulps apart are one instant, as with the 5(4) pair.

@@ -687,3 +687,48 @@ fn an_ssp_pointing_outside_its_archive_is_refused() {
         assert!(e.contains(why), "{source} {ssv}: {e}");
     }
 }
+
+/// The master sets a driven input only when its value changed (a constant one once, at the
+/// start): every value the signals give still reaches the FMU, after a change, after a
+/// return to an earlier value and at a repeated instant; a refused value is still an error.
+#[test]
+fn driven_inputs_reach_the_fmu_whenever_their_value_changes() {
+    use origami_robot::master::run::{scenario_system, COMPONENT};
+    let sc = scenario(
+        "stop_time = 1.0\noutput_interval = 0.5\n[inputs]\nv_ref = 2.0\n\
+         T_A = { offset = 288.0, steps = [[0.5, 72.0], [0.8, -72.0]] }\n\
+         T_B = { offset = 288.0, steps = [[0.3, -400.0], [0.4, 400.0]] }\n",
+    );
+    let mut sys = scenario_system(fmu(), &sc, Interface::ModelExchange).unwrap();
+    master::initialize(&mut sys, 0.0, 1.0, None).unwrap();
+    let value = |sys: &mut master::System, t: f64, v: &str| {
+        sys.value(t, &format!("{COMPONENT}.{v}")).unwrap()
+    };
+    for (t, t_a) in [
+        (0.1, 288.0),
+        (0.6, 360.0),
+        (0.9, 288.0),
+        (0.7, 360.0),
+        (0.7, 360.0),
+    ] {
+        sys.apply_signals(t).unwrap();
+        assert_eq!(value(&mut sys, t, "T_A"), t_a, "T_A at t = {t}");
+        assert_eq!(value(&mut sys, t, "T_B"), 288.0, "T_B at t = {t}");
+        assert_eq!(value(&mut sys, t, "v_ref"), 2.0);
+    }
+    // T_B = -112 K is refused (the FMU is then in its Error state, and keeps 288 K).
+    let e = sys.apply_signals(0.35).unwrap_err();
+    assert!(format!("{e:?}").contains("T_B = -112"), "{e:?}");
+    assert_eq!(value(&mut sys, 0.35, "T_B"), 288.0);
+    // The only driven input changes: every value it takes is set.
+    let sc = scenario(
+        "stop_time = 1.0\noutput_interval = 0.5\n[inputs]\n\
+         T_A = { offset = 288.0, steps = [[0.5, 72.0], [0.8, -72.0]] }\n",
+    );
+    let mut sys = scenario_system(fmu(), &sc, Interface::ModelExchange).unwrap();
+    master::initialize(&mut sys, 0.0, 1.0, None).unwrap();
+    for (t, t_a) in [(0.1, 288.0), (0.6, 360.0), (0.9, 288.0), (0.7, 360.0)] {
+        sys.apply_signals(t).unwrap();
+        assert_eq!(value(&mut sys, t, "T_A"), t_a, "T_A alone at t = {t}");
+    }
+}

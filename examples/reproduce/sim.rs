@@ -63,6 +63,25 @@ pub fn distance(a: &[f64; NX], b: &[f64; NX]) -> f64 {
     master_run::distance(&w, a, b)
 }
 
+/// The outputs a run records besides the states, in the order [`Row`] takes them.
+const RECORDED: [&str; 15] = [
+    "x_G",
+    "y_G",
+    "omega_A",
+    "omega_B",
+    "tau_A_applied",
+    "tau_B_applied",
+    "theta",
+    "x_contact_A",
+    "y_contact_A",
+    "x_contact_B",
+    "y_contact_B",
+    "T_A",
+    "T_B",
+    "F_A",
+    "F_B",
+];
+
 /// Run one case through the FMU's Model Exchange interface (a twin when `lyapunov`), the
 /// scenario's tolerances scaled by `tol_factor`.
 pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Result<Run, String> {
@@ -76,15 +95,23 @@ pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Res
         return Err("the FMU's states are not the robot's (x, y, Phi, R_A, ...)".into());
     }
     // The paper's runs lift the wheels almost at once: the reproduction reports that in its
-    // contact audit (`-- contact`), not as a warning per run, unless a scenario says.
-    let mut quiet;
-    let sc = if sc.parameter("lift_off").is_none() {
-        quiet = sc.clone();
-        quiet.set_parameter("lift_off", 1.0);
-        &quiet
-    } else {
-        sc
-    };
+    // contact audit (`-- contact`), not as a warning per run, unless a scenario says. Only
+    // the columns read below are recorded (the contact forces N_A, N_B, F_lat are costly
+    // outputs, evaluated per recorded row).
+    let mut sc = sc.clone();
+    if sc.parameter("lift_off").is_none() {
+        sc.set_parameter("lift_off", 1.0);
+    }
+    if sc.outputs.is_none() {
+        sc.outputs = Some(
+            STATES
+                .iter()
+                .chain(&RECORDED)
+                .map(|n| n.to_string())
+                .collect(),
+        );
+    }
+    let sc = &sc;
     let r = master_run::run(
         fmu,
         sc,
@@ -97,23 +124,7 @@ pub fn run_fmu(fmu: &Fmu, sc: &Scenario, lyapunov: bool, tol_factor: f64) -> Res
     let tr = &r.trajectory;
     let col = |n: &str| tr.column(n);
     let states: Vec<Vec<f64>> = STATES.iter().map(|n| col(n)).collect::<Result<_, _>>()?;
-    let names = [
-        "x_G",
-        "y_G",
-        "omega_A",
-        "omega_B",
-        "tau_A_applied",
-        "tau_B_applied",
-        "theta",
-        "x_contact_A",
-        "y_contact_A",
-        "x_contact_B",
-        "y_contact_B",
-        "T_A",
-        "T_B",
-        "F_A",
-        "F_B",
-    ];
+    let names = RECORDED;
     let out: Vec<Vec<f64>> = names.iter().map(|n| col(n)).collect::<Result<_, _>>()?;
     let patches = sc
         .forcing

@@ -35,6 +35,9 @@ pub struct Options {
     pub h_init: f64,
     pub h_min: f64,
     pub h_max: f64,
+    /// The pair [`super::Integrator::for_tolerance`] uses (None: chosen by `rtol`,
+    /// [`super::method_for`]).
+    pub method: Option<super::Method>,
 }
 
 impl Default for Options {
@@ -45,6 +48,7 @@ impl Default for Options {
             h_init: 1e-4,
             h_min: 1e-14,
             h_max: f64::INFINITY,
+            method: None,
         }
     }
 }

@@ -45,9 +45,10 @@ macro_rules! each {
 }
 
 impl Integrator {
-    /// The method for `options.rtol` ([`method_for`]).
+    /// `options.method`, or the method for `options.rtol` ([`method_for`]).
     pub fn for_tolerance(nx: usize, options: Options) -> Integrator {
-        Integrator::with_method(method_for(options.rtol), nx, options)
+        let method = options.method.unwrap_or_else(|| method_for(options.rtol));
+        Integrator::with_method(method, nx, options)
     }
 
     pub fn dopri5(nx: usize, options: Options) -> Integrator {
@@ -113,16 +114,18 @@ impl Integrator {
         each!(&self.pair, ig => ig.nx())
     }
 
-    /// New tolerances, and the method they call for ([`method_for`]). Returns whether the
-    /// method changed: then the dense output and the kept derivative are gone (the next
-    /// step starts afresh), the statistics and the proposed step are kept.
+    /// New tolerances, and the method they call for ([`method_for`], unless the options
+    /// name one). Returns whether the method changed: then the dense output and the kept
+    /// derivative are gone (the next step starts afresh), the statistics and the proposed
+    /// step are kept.
     pub fn set_tolerances(&mut self, rtol: f64, atol: f64) -> bool {
         let options = Options {
             rtol,
             atol,
             ..self.options()
         };
-        let switched = self.switch_to(method_for(rtol), options);
+        let method = options.method.unwrap_or_else(|| method_for(rtol));
+        let switched = self.switch_to(method, options);
         each!(&mut self.pair, ig => ig.options = options);
         switched
     }

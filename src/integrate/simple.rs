@@ -98,6 +98,7 @@ pub fn dopri5<const N: usize, E>(
         h_init: tol.h0,
         h_min: tol.h_min,
         h_max: tol.h_max,
+        method: None,
     };
     let mut ig = Dopri5::new(N, options);
     let (mut t, mut y) = (t0, y0);

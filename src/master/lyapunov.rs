@@ -158,6 +158,7 @@ pub fn spectrum(fmu: &Fmu, sc: &Scenario, dynamic: &[&str]) -> Result<Spectrum, 
         atol: sc.atol,
         h_init: 1e-5,
         h_max: 2e-3,
+        method: sc.method,
         ..Options::default()
     };
     // The same start as the scenario runs (the asymmetry as a start value of R_A).

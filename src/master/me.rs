@@ -2,8 +2,8 @@
 //! vector, integrated by the crate's Dormand–Prince 5(4) with error control (8(5,3) at tight
 //! tolerances).
 //!
-//! Per evaluation: fmi2SetTime and fmi2SetContinuousStates on every FMU, the signals, the
-//! connections in dependency order, fmi2GetDerivatives. After every accepted step
+//! Per evaluation: fmi2SetTime and fmi2SetContinuousStates on every FMU, the signals (set
+//! only when a value changed), the connections in dependency order, fmi2GetDerivatives. After every accepted step
 //! fmi2CompletedIntegratorStep. The integrator stops on signal breakpoints and time events
 //! (an FMU's nextEventTime), where it handles the event on every FMU (fmi2EnterEventMode,
 //! fmi2NewDiscreteStates until settled, fmi2EnterContinuousTimeMode) and restarts.

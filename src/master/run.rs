@@ -261,6 +261,7 @@ fn options(sc: &Scenario, opts: &RunOptions) -> Options {
         atol: sc.atol * opts.tol_factor,
         h_init: 1e-5,
         h_max: opts.h_max,
+        method: sc.method,
         ..Options::default()
     }
 }

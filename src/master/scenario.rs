@@ -7,6 +7,7 @@
 //! output_interval = 0.01    # s
 //! rtol = 1e-8               # default 1e-8
 //! atol = 1e-10              # default 1e-10
+//! method = "dop853"         # optional: "dopri5" or "dop853" (default: by rtol, integrate::method_for)
 //! fmu = "target/fmu/OrigamiRobot.fmu"   # optional, relative to the project root
 //! outputs = ["x_G", "y_G"]  # optional: the recorded columns (default: every input, state, output)
 //! [parameters]              # any parameter of the FMU, by name (Integer ones as whole numbers)
@@ -24,6 +25,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::signal::{Analytic, Signal};
+use crate::integrate::{method_for, Method};
 use crate::terrain::SoilForcing;
 
 fn default_rtol() -> f64 {
@@ -48,6 +50,8 @@ struct File {
     #[serde(default = "default_atol")]
     atol: f64,
     #[serde(default)]
+    method: Option<MethodName>,
+    #[serde(default)]
     parameters: BTreeMap<String, f64>,
     #[serde(default)]
     start: BTreeMap<String, f64>,
@@ -63,6 +67,23 @@ struct File {
     sweep: Option<SweepFile>,
     #[serde(default)]
     analysis: Option<AnalysisFile>,
+}
+
+/// The integrator pairs by name.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum MethodName {
+    Dopri5,
+    Dop853,
+}
+
+impl From<MethodName> for Method {
+    fn from(m: MethodName) -> Method {
+        match m {
+            MethodName::Dopri5 => Method::Dopri5,
+            MethodName::Dop853 => Method::Dop853,
+        }
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -201,6 +222,8 @@ pub struct Scenario {
     pub output_interval: f64,
     pub rtol: f64,
     pub atol: f64,
+    /// The Model Exchange integrator (None: chosen by rtol, [`method_for`]).
+    pub method: Option<Method>,
     pub parameters: Vec<(String, f64)>,
     pub start: Vec<(String, f64)>,
     /// Inputs driven by signals (constants, analytic terms, profile columns).
@@ -297,6 +320,7 @@ impl Scenario {
             output_interval: f.output_interval,
             rtol: f.rtol,
             atol: f.atol,
+            method: f.method.map(Method::from),
             parameters: f.parameters.into_iter().collect(),
             start: f.start.into_iter().collect(),
             inputs,
@@ -319,6 +343,11 @@ impl Scenario {
         };
         sc.validate()?;
         Ok(sc)
+    }
+
+    /// The Model Exchange integrator of the runs: `method`, or the one for `rtol`.
+    pub fn integrator(&self) -> Method {
+        self.method.unwrap_or_else(|| method_for(self.rtol))
     }
 
     pub fn validate(&self) -> Result<(), String> {
@@ -491,6 +520,26 @@ mod tests {
                 "{extra}: {e}"
             );
         }
+    }
+
+    #[test]
+    fn the_integrator_is_named_or_chosen_by_the_tolerance() {
+        let sc = |extra: &str| Scenario::parse(&format!("{MIN}{extra}"));
+        assert_eq!(sc("").unwrap().method, None);
+        assert_eq!(sc("").unwrap().integrator(), Method::Dopri5);
+        assert_eq!(sc("rtol = 1e-10\n").unwrap().integrator(), Method::Dop853);
+        assert_eq!(
+            sc("method = \"dop853\"\n").unwrap().integrator(),
+            Method::Dop853
+        );
+        assert_eq!(
+            sc("rtol = 1e-10\nmethod = \"dopri5\"\n")
+                .unwrap()
+                .integrator(),
+            Method::Dopri5
+        );
+        let e = sc("method = \"rk4\"\n").unwrap_err();
+        assert!(e.contains("rk4") && e.contains("dop853"), "{e}");
     }
 
     #[test]

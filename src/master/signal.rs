@@ -35,6 +35,14 @@ pub enum Signal {
 }
 
 impl Signal {
+    /// Whether the value is the same at every time (an offset alone, or a one-point table).
+    pub fn is_constant(&self) -> bool {
+        match self {
+            Signal::Analytic(a) => a.sines.is_empty() && a.ramps.is_empty() && a.steps.is_empty(),
+            Signal::Table { value, .. } => value.iter().all(|v| v.to_bits() == value[0].to_bits()),
+        }
+    }
+
     pub fn constant(v: f64) -> Signal {
         Signal::Analytic(Analytic {
             offset: v,
@@ -243,6 +251,27 @@ impl SineBank {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn constant_signals_are_told_apart() {
+        assert!(Signal::constant(2.0).is_constant());
+        let with = |f: fn(&mut Analytic)| {
+            let mut a = Analytic {
+                offset: 1.0,
+                ..Analytic::default()
+            };
+            f(&mut a);
+            Signal::Analytic(a).is_constant()
+        };
+        assert!(with(|_| ()));
+        assert!(!with(|a| a.sines.push([1.0, 2.0, 0.0])));
+        assert!(!with(|a| a.ramps.push([0.0, 1.0, 2.0])));
+        assert!(!with(|a| a.steps.push([1.0, 2.0])));
+        let table = |v: Vec<f64>| Signal::table(vec![0.0, 1.0, 2.0], v).unwrap().is_constant();
+        assert!(table(vec![3.0, 3.0, 3.0]));
+        assert!(!table(vec![3.0, 3.0, 4.0]));
+        assert!(!table(vec![4.0, 3.0, 3.0]));
+    }
 
     #[test]
     fn analytic_terms_and_their_slopes() {

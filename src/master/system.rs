@@ -58,6 +58,13 @@ struct Driven {
     /// Where each signal's sinusoids are in the system's [`SineBank`].
     sine_index: Vec<Vec<usize>>,
     values: Vec<f64>,
+    /// The values the FMU last accepted from [`System::apply_signals`], valid while
+    /// `in_sync`. An FMU keeps its inputs' values until they are set again, so unchanged
+    /// values (constant inputs, most of all) are not set again at every evaluation.
+    sent: Vec<f64>,
+    in_sync: bool,
+    /// Every signal of this FMU is constant: once in sync, nothing is computed again.
+    constant: bool,
 }
 
 /// Why an evaluation failed: a refused point (fmi2Discard) or anything else.
@@ -197,12 +204,14 @@ impl<'a> System<'a> {
             return Err(format!("{path} is driven twice"));
         }
         let index = self.sines.register(&signal);
+        let signal_constant = signal.is_constant();
         match self.driven.iter_mut().find(|d| d.node == p.node) {
             Some(d) => {
                 d.vrs.push(p.var);
                 d.signals.push(signal);
                 d.sine_index.push(index);
                 d.values.push(0.0);
+                d.constant &= signal_constant;
             }
             None => self.driven.push(Driven {
                 node: p.node,
@@ -210,6 +219,9 @@ impl<'a> System<'a> {
                 signals: vec![signal],
                 sine_index: vec![index],
                 values: vec![0.0],
+                sent: Vec::new(),
+                in_sync: false,
+                constant: signal_constant,
             }),
         }
         Ok(())
@@ -321,6 +333,9 @@ impl<'a> System<'a> {
 
     /// Set every signal-driven input at time t.
     pub fn apply_signals(&mut self, t: f64) -> Result<(), Failure> {
+        if self.driven.iter().all(|d| d.constant && d.in_sync) {
+            return Ok(());
+        }
         let sines = self.sines.at(t);
         for d in &mut self.driven {
             for ((v, s), index) in d.values.iter_mut().zip(&d.signals).zip(&d.sine_index) {
@@ -328,6 +343,16 @@ impl<'a> System<'a> {
             }
         }
         for k in 0..self.driven.len() {
+            let d = &mut self.driven[k];
+            let same = d
+                .sent
+                .iter()
+                .zip(&d.values)
+                .all(|(p, q)| p.to_bits() == q.to_bits());
+            if d.in_sync && same {
+                continue;
+            }
+            d.in_sync = false;
             let d = &self.driven[k];
             if let Node::Fmu(i) = &self.nodes[d.node] {
                 if let Err(e) = i.set_real(&d.vrs, &d.values) {
@@ -347,6 +372,10 @@ impl<'a> System<'a> {
                     });
                 }
             }
+            let d = &mut self.driven[k];
+            d.sent.clear();
+            d.sent.extend_from_slice(&d.values);
+            d.in_sync = true;
         }
         Ok(())
     }
@@ -361,6 +390,11 @@ impl<'a> System<'a> {
                 }
                 for (v, s) in d.values.iter_mut().zip(&d.signals) {
                     *v = s.slope(t);
+                }
+                // A ramped input is set again at the next communication point even if its
+                // value comes back bit for bit.
+                if d.values.iter().any(|&v| v != 0.0) {
+                    d.in_sync = false;
                 }
                 i.set_input_slopes(&d.vrs, &d.values)?;
             }

@@ -167,7 +167,7 @@ impl Robot {
         let oa = (v - w * om) / x[idx::R_A];
         let ob = (v + w * om) / x[idx::R_B];
         Outputs {
-            theta: d.roll.theta,
+            theta: d.roll.theta(),
             omega_a: d.omega_a,
             omega_b: d.omega_b,
             tau_a: d.tau_a,

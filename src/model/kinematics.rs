@@ -11,8 +11,9 @@ use super::math::Scalar;
 /// Roll angle and track as functions of the two radii.
 #[derive(Debug, Clone, Copy)]
 pub struct RollGeometry<S> {
-    /// Roll angle theta = -atan(D/d) (paper's sign: theta > 0 when R_A < R_B) [rad].
-    pub theta: S,
+    /// tan(theta) = -D/d; the roll angle itself is [`RollGeometry::theta`] (an arctangent
+    /// that the equations of motion do not need, so it is computed only when read).
+    pub tan_theta: S,
     pub sin_theta: S,
     pub cos_theta: S,
     /// Half-track: lateral distance from H to each wheel contact [m].
@@ -37,7 +38,7 @@ pub fn roll_geometry<S: Scalar>(r_a: S, r_b: S, d: f64) -> RollGeometry<S> {
     let rbar = (r_a + r_b) * 0.5;
     let theta_a = -(rho2.recip() * (0.5 * d));
     RollGeometry {
-        theta: -(big_d / d).atan(),
+        tan_theta: -(big_d / d),
         sin_theta,
         cos_theta,
         w: rho,
@@ -45,5 +46,13 @@ pub fn roll_geometry<S: Scalar>(r_a: S, r_b: S, d: f64) -> RollGeometry<S> {
         h: rbar * cos_theta,
         theta_a,
         theta_b: -theta_a,
+    }
+}
+
+impl<S: Scalar> RollGeometry<S> {
+    /// Roll angle theta = -atan(D/d) (paper's sign: theta > 0 when R_A < R_B) [rad].
+    #[inline]
+    pub fn theta(&self) -> S {
+        self.tan_theta.atan()
     }
 }

@@ -193,7 +193,7 @@ impl<'a> Lagrange8<'a> {
             x[idx::X],
             x[idx::Y],
             x[idx::PHI],
-            rg.theta,
+            rg.theta(),
             r_a,
             r_b,
             S::from(phi[0]),

@@ -224,7 +224,7 @@ impl Robot {
         // The real parts of the dual roll geometry are the f64 roll geometry, bit for bit.
         let rg = &bl.roll;
         let roll = RollGeometry {
-            theta: rg.theta.re,
+            tan_theta: rg.tan_theta.re,
             sin_theta: rg.sin_theta.re,
             cos_theta: rg.cos_theta.re,
             w: rg.w.re,

@@ -113,7 +113,7 @@ fn run_scenario(
         match o.interface {
             Interface::ModelExchange => {
                 let s = r.stats;
-                let method = match origami_robot::integrate::method_for(case.rtol) {
+                let method = match case.integrator() {
                     origami_robot::integrate::Method::Dopri5 => "DOPRI5",
                     origami_robot::integrate::Method::Dop853 => "DOP853",
                 };
