@@ -212,6 +212,8 @@ impl<'a> System<'a> {
                 d.sine_index.push(index);
                 d.values.push(0.0);
                 d.constant &= signal_constant;
+                // The new input has not been set yet.
+                d.in_sync = false;
             }
             None => self.driven.push(Driven {
                 node: p.node,
