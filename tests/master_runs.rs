@@ -304,6 +304,7 @@ fn an_ssp_archive_reads_back_and_runs() {
     let ssp = master::ssp::Ssp::read(&path).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(ssp.name, "ClosedLoopSquare");
     assert_eq!(ssp.stop_time, Some(40.0));
+    assert_eq!(ssp.step, Some(spec.step_size));
     let names: Vec<&str> = ssp.components.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(names.len(), 3);
     for n in ["robot", "heater", "controller"] {

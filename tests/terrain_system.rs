@@ -123,6 +123,8 @@ const LAP: f64 = 40.0;
 fn the_closed_loop_on_the_patches_follows_the_square_in_both_interfaces() {
     let ssp = Ssp::read(&folder().join("ClosedLoopPatches.ssp")).unwrap();
     assert_eq!(ssp.stop_time, Some(LAP));
+    // The archive's fixed step, which the runner takes for `--cs` without `--step`.
+    assert_eq!(ssp.step, Some(1.0 / 4096.0));
     assert!(ssp.components.iter().any(|c| c.name == "terrain"));
     let fmus = ssp.load_fmus().unwrap();
     // Model Exchange: every state in one integrator, the crossings located.

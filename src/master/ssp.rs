@@ -31,6 +31,9 @@ pub struct Ssp {
     pub exposed: Vec<(String, String)>,
     pub start_time: f64,
     pub stop_time: Option<f64>,
+    /// The fixed communication step the archive proposes (OMSimulator's
+    /// `oms:FixedStepMaster stepSize` annotation), if it has one [s].
+    pub step: Option<f64>,
     _dir: tempfile::TempDir,
 }
 
@@ -189,6 +192,17 @@ impl Ssp {
             start_time = num("startTime")?.unwrap_or(0.0);
             stop_time = num("stopTime")?;
         }
+        let step = match system
+            .descendants()
+            .find(|n| n.is_element() && n.tag_name().name() == "FixedStepMaster")
+            .and_then(|n| n.attribute("stepSize"))
+        {
+            None => None,
+            Some(s) => match s.trim().parse::<f64>() {
+                Ok(h) if h.is_finite() && h > 0.0 => Some(h),
+                _ => return Err(format!("FixedStepMaster stepSize={s:?} is not a step > 0")),
+            },
+        };
         Ok(Ssp {
             name: system.attribute("name").unwrap_or("system").into(),
             components,
@@ -196,6 +210,7 @@ impl Ssp {
             exposed,
             start_time,
             stop_time,
+            step,
             _dir: dir,
         })
     }

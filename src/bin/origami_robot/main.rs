@@ -35,7 +35,7 @@ usage:
   origami-robot run FILE... [--no-build] [--cs | --me] [--fmu FMU] [--out DIR] [--stop-time T]
                     [--cases N] [--step H] [--summary JSON] [--summary-only]
       run scenario files (.toml; every case of a sweep, or the first N) or SSP systems
-      (.ssp: Co-Simulation at a communication step H, default 0.01 s, or --me: every
+      (.ssp: Co-Simulation at a communication step H, default the archive's, else 0.01 s, or --me: every
       FMU's Model Exchange interface in one error-controlled integrator); --summary
       writes one JSON record per scenario run (status and message, final values and
       min/max/mean of every column, Lyapunov exponent, regime, wall time) and runs every

@@ -335,8 +335,9 @@ fn summary_text(tr: &Trajectory) -> Result<(), String> {
     Ok(())
 }
 
-/// An SSP system: Co-Simulation at a fixed communication step (`--step`, default 0.01 s),
-/// or every FMU's Model Exchange interface in one integrator (`--me`).
+/// An SSP system: Co-Simulation at a fixed communication step (`--step`, default the step the
+/// archive proposes, else 0.01 s), or every FMU's Model Exchange interface in one integrator
+/// (`--me`).
 fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
     let ssp = Ssp::read(file)?;
     let fmus = ssp.load_fmus()?;
@@ -362,7 +363,7 @@ fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
     let wall = std::time::Instant::now();
     let n = ((stop - t0) / dt).round().max(1.0) as usize;
     let result = if cs {
-        let h = o.step.unwrap_or(dt);
+        let h = o.step.or(ssp.step).unwrap_or(dt);
         let mut sim = master::CsSim::new(sys, t0);
         rec.sample(&mut sim.sys, t0)?;
         let r = (1..=n).try_for_each(|k| {
