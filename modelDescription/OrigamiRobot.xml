@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{1122e808-d138-16da-bf6c-c6a9b839b8ca}"
+  guid="{f3643aea-9082-77ef-0d87-8c864c63c7ea}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -1148,6 +1148,26 @@
       initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable
+      name="F_A_applied"
+      valueReference="103"
+      description="Soil force on the radius of wheel A that the equations see: the input F_A plus the built-in soil force"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable
+      name="F_B_applied"
+      valueReference="104"
+      description="Soil force on the radius of wheel B that the equations see: the input F_B plus the built-in soil force"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1194,6 +1214,8 @@
       <Unknown index="93" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="94" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="95" dependencies=""/>
+      <Unknown index="104" dependencies="5" dependenciesKind="constant"/>
+      <Unknown index="105" dependencies="6" dependenciesKind="constant"/>
     </Outputs>
     <Derivatives>
       <Unknown index="17" dependencies="10 13" dependenciesKind="dependent dependent"/>
@@ -1255,6 +1277,8 @@
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

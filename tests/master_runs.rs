@@ -114,15 +114,15 @@ fn analytic_inputs_need_no_restarts_and_agree_with_a_fine_table() {
     assert!(b.stats.accepted >= n && a.stats.accepted < b.stats.accepted);
 }
 
-/// The paper's forcing (Fig. 25) for 0.1 s: Model Exchange through the master's DOPRI5 and
-/// Co-Simulation through the FMU's own solver (forcing ramped with its slope over 0.1 ms
-/// communication steps) agree. Not longer: the forced robot is chaotic, and a difference of
+/// The paper's forcing (Fig. 25) for 0.1 s, through the inputs F_A, F_B: Model Exchange
+/// through the master's DOPRI5 and Co-Simulation through the FMU's own solver (forcing ramped
+/// with its slope over 0.1 ms communication steps) agree. Not longer: the forced robot is chaotic, and a difference of
 /// 1e-9 m at 0.05 s grows to centimetres by 0.4 s (measured).
 #[test]
 fn model_exchange_and_co_simulation_agree_on_the_forced_robot() {
     let sc = scenario(
         "stop_time = 0.1\noutput_interval = 0.01\nrtol = 1e-9\natol = 1e-11\n[inputs]\nv_ref = 2.0\n\
-         [forcing]\nwhere = \"always\"\ndelta2_A = 0.5\ndelta2_B = 1.5\n",
+         [forcing]\nwhere = \"always\"\ndelta2_A = 0.5\ndelta2_B = 1.5\nvia = \"inputs\"\n",
     );
     let me = run(&sc, Interface::ModelExchange);
     let fa = me.trajectory.column("F_A").unwrap();
@@ -151,51 +151,76 @@ fn model_exchange_and_co_simulation_agree_on_the_forced_robot() {
     assert!(coarse / fine > 30.0, "{coarse} -> {fine}: not second order");
 }
 
-/// The robot's built-in soil force (parameters delta1 .. rho) is the forcing the master
-/// drives through the inputs F_A, F_B: bit for bit in Model Exchange (the same numbers at
-/// the same times); in Co-Simulation it is exact within every step, where the inputs can
-/// only be ramped, so at a 1 ms communication step (a fifth of a period of the 300 rad/s
-/// harmonic) it agrees with Model Exchange to the solver's tolerance, the ramped inputs not
-/// at all.
+/// A forcing that acts all the time goes to the robot's built-in soil force (parameters
+/// delta1 .. rho), set by the master as a user would set them by hand. In Model Exchange it is
+/// the forcing through the inputs F_A, F_B (`via = "inputs"`) bit for bit: the same numbers at
+/// the same times, seen in F_A_applied. In Co-Simulation it is exact within every step, where
+/// the inputs can only be ramped, so at a 1 ms communication step (a fifth of a period of the
+/// 300 rad/s harmonic) it agrees with Model Exchange to the solver's tolerance, the ramped
+/// inputs not at all.
 #[test]
 fn the_built_in_soil_force_is_the_forcing_through_the_inputs() {
     let common = "stop_time = 0.2\noutput_interval = 0.01\nrtol = 1e-9\natol = 1e-11\n\
                   [inputs]\nv_ref = 2.0\n";
-    let inputs = scenario(&format!(
-        "{common}[forcing]\nwhere = \"always\"\ndelta2_A = 0.5\ndelta2_B = 1.5\nrho = 0.3\n"
+    let forcing = "[forcing]\nwhere = \"always\"\ndelta2_A = 0.5\ndelta2_B = 1.5\nrho = 0.3\n";
+    let inputs = scenario(&format!("{common}{forcing}via = \"inputs\"\n"));
+    let auto = scenario(&format!("{common}{forcing}"));
+    assert!(master::run::built_in_forcing(fmu(), &auto.forcing.unwrap()));
+    assert!(!master::run::built_in_forcing(
+        fmu(),
+        &inputs.forcing.unwrap()
     ));
-    let mut built_in = scenario(common);
+    let mut by_hand = scenario(common);
     for (k, v) in [
         ("delta1", 10.0),
         ("delta2_A", 0.5),
         ("delta2_B", 1.5),
         ("rho", 0.3),
     ] {
-        built_in.set_parameter(k, v);
+        by_hand.set_parameter(k, v);
     }
-    let (me_inputs, me_built_in) = (
+    let (me_inputs, me_auto, me_by_hand) = (
         run(&inputs, Interface::ModelExchange),
-        run(&built_in, Interface::ModelExchange),
+        run(&auto, Interface::ModelExchange),
+        run(&by_hand, Interface::ModelExchange),
     );
-    let fa = me_built_in.trajectory.column("F_A").unwrap();
-    assert!(fa.iter().all(|f| *f == 0.0), "the input F_A stays 0");
+    let col = |r: &master::Run, n: &str| r.trajectory.column(n).unwrap();
+    assert!(
+        col(&me_auto, "F_A").iter().all(|f| *f == 0.0),
+        "the input F_A stays 0"
+    );
+    for w in ["A", "B"] {
+        let (input, applied) = (format!("F_{w}"), format!("F_{w}_applied"));
+        assert_eq!(
+            col(&me_inputs, &input),
+            col(&me_auto, &applied),
+            "{applied}"
+        );
+        assert_eq!(
+            col(&me_inputs, &input),
+            col(&me_inputs, &applied),
+            "{applied}"
+        );
+        assert!(
+            col(&me_auto, &applied).iter().any(|f| f.abs() > 5.0),
+            "{applied}"
+        );
+    }
     let states = ["R_A", "R_B", "R_A_dot", "R_B_dot", "x", "y", "Phi", "v"];
     for n in states {
-        assert_eq!(gap(&me_inputs, &me_built_in, n), 0.0, "{n}");
+        assert_eq!(gap(&me_inputs, &me_auto, n), 0.0, "{n}");
+        assert_eq!(gap(&me_by_hand, &me_auto, n), 0.0, "{n}");
     }
     assert_eq!(
-        me_inputs.stats.evaluations, me_built_in.stats.evaluations,
+        me_inputs.stats.evaluations, me_auto.stats.evaluations,
         "the same steps"
     );
     let forced = gap(
-        &me_built_in,
+        &me_auto,
         &run(&scenario(common), Interface::ModelExchange),
         "R_A",
     );
-    assert!(
-        forced > 1e-5,
-        "the built-in force moves the wheel ({forced} m)"
-    );
+    assert!(forced > 1e-5, "the forcing moves the wheel ({forced} m)");
     let cs = |sc: &Scenario, h: f64| {
         let r = master::run(
             fmu(),
@@ -209,14 +234,21 @@ fn the_built_in_soil_force_is_the_forcing_through_the_inputs() {
         assert!(r.failed.is_none(), "{:?}", r.failed);
         states
             .iter()
-            .map(|n| gap(&me_built_in, &r, n))
+            .map(|n| gap(&me_auto, &r, n))
             .fold(0.0, f64::max)
     };
-    let (ramped, exact) = (cs(&inputs, 1e-3), cs(&built_in, 1e-3));
+    let (ramped, exact) = (cs(&inputs, 1e-3), cs(&auto, 1e-3));
     eprintln!("CS at h = 1 ms against ME: inputs ramped {ramped:e}, built-in {exact:e}");
     // The largest gap is in the rates R_dot (m/s), at the CS solver's tolerance.
     assert!(exact < 1e-4, "built-in forcing in CS: {exact}");
     assert!(ramped > 1e4 * exact, "{ramped} vs {exact}");
+    // The forcing and a built-in force set by hand would add up: refused, naming both.
+    let mut both = auto.clone();
+    both.set_parameter("rho", 0.3);
+    let (_, e) = master::run(fmu(), &both, RunOptions::default())
+        .failed
+        .expect("refused");
+    assert!(e.contains("rho") && e.contains("via = \"inputs\""), "{e}");
 }
 
 /// The sections of a run sample the state at multiples of the section period.
@@ -587,8 +619,8 @@ fn the_fmu_reports_the_contact_forces() {
         t_b: get("T_B"),
         tau_a: 0.0,
         tau_b: 0.0,
-        f_a: get("F_A"),
-        f_b: get("F_B"),
+        f_a: get("F_A_applied"),
+        f_b: get("F_B_applied"),
         v_ref: get("v_ref"),
     };
     let mut dx = [0.0; 9];

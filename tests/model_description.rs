@@ -301,9 +301,10 @@ fn readme_variable_table_is_current() {
 #[test]
 fn exact_outputs_are_every_real_output() {
     let names = RobotFmu::info().exact_output_names();
-    assert_eq!(names.len(), 34, "{names:?}");
+    assert_eq!(names.len(), 36, "{names:?}");
     for n in [
         "theta",
+        "F_A_applied",
         "E_kin",
         "E_total",
         "x_G",

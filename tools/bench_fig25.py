@@ -1,11 +1,13 @@
 """10 s of the Fig. 25 forcing at rtol 1e-10, side by side in one run, the forcing given two
 ways:
 
-* as the inputs F_A, F_B: the runner's Model Exchange master (forcing analytic, set at every
-  evaluation) and the FMU's Co-Simulation interface (inputs ramped over each step);
-* built into the FMU (its parameters delta1, delta2_A, delta2_B; omega1, omega2, rho at the
-  paper's values): the runner's ME master (bit for bit the run above) and CS (exact within
-  steps), and fmpy's CVode on the same FMU and tolerance, which then integrates the same ODE.
+* as the inputs F_A, F_B (`via = "inputs"` in the scenario's [forcing]): the runner's Model
+  Exchange master (forcing analytic, set at every evaluation) and the FMU's Co-Simulation
+  interface (inputs ramped over each step);
+* built into the FMU (its parameters delta1 .. rho, which the runner sets from the scenario's
+  [forcing] by default): the runner's ME master (bit for bit the run above) and CS (exact
+  within steps), and fmpy's CVode on the same FMU and tolerance, which then integrates the
+  same ODE.
 
 fmpy cannot follow the forcing as an input: it sets inputs at output points and inside
 CVode's root function (the FMU has event indicators), never in the right-hand side, so the
@@ -41,11 +43,9 @@ BUILT_IN = {"delta1": 10.0, "delta2_A": 0.5, "delta2_B": 1.5}
 
 def scenario(folder: Path, built_in: bool = False) -> Path:
     text = (ROOT / "scenarios" / "fig25.toml").read_text()
-    if built_in:
-        head, rest = text.split("[forcing]")
-        text = head + "[" + rest.split("\n[", 1)[1]
-        text = text.replace("[parameters]\n", "[parameters]\n" + "".join(
-            f"{k} = {v}\n" for k, v in BUILT_IN.items()))
+    if not built_in:
+        assert 'where = "always"\n' in text
+        text = text.replace('where = "always"\n', 'where = "always"\nvia = "inputs"\n')
     for old, new in [("name = \"fig25\"", "name = \"fig25_10s\"\noutputs = [\"x_G\", \"y_G\", \"Phi\", \"R_A\", \"R_B\"]"),
                      ("stop_time = 60.0", f"stop_time = {STOP}"), ("rtol = 1e-8", f"rtol = {RTOL}"),
                      ("atol = 1e-10", f"atol = {RTOL * 1e-2}"), ("lyapunov = true", "lyapunov = false"),

@@ -29,7 +29,7 @@ pub struct Row {
     pub in_b: bool,
     pub t_a: f64,
     pub t_b: f64,
-    /// The soil forces applied [N].
+    /// The soil forces the equations saw (input and built-in) [N].
     pub f_a: f64,
     pub f_b: f64,
 }
@@ -78,8 +78,8 @@ const RECORDED: [&str; 15] = [
     "y_contact_B",
     "T_A",
     "T_B",
-    "F_A",
-    "F_B",
+    "F_A_applied",
+    "F_B_applied",
 ];
 
 /// Run one case through the FMU's Model Exchange interface (a twin when `lyapunov`), the

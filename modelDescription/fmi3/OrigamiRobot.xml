@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="OrigamiRobot"
-  instantiationToken="{32cb0912-1ff3-88cd-5dc7-e219f4831757}"
+  instantiationToken="{6c524156-cbac-3cb0-5f89-f02215fcecc0}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -126,7 +126,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="103"
+      valueReference="105"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"
@@ -1061,15 +1061,31 @@
       unit="rad"
       start="0.0"/>
     <Float64
-      name="eventIndicator.N_A"
+      name="F_A_applied"
+      valueReference="103"
+      description="Soil force on the radius of wheel A that the equations see: the input F_A plus the built-in soil force"
+      causality="output"
+      variability="continuous"
+      initial="calculated"
+      unit="N"/>
+    <Float64
+      name="F_B_applied"
       valueReference="104"
+      description="Soil force on the radius of wheel B that the equations see: the input F_B plus the built-in soil force"
+      causality="output"
+      variability="continuous"
+      initial="calculated"
+      unit="N"/>
+    <Float64
+      name="eventIndicator.N_A"
+      valueReference="106"
       description="Event indicator: Normal force on wheel A [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator.N_B"
-      valueReference="105"
+      valueReference="107"
       description="Event indicator: Normal force on wheel B [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
@@ -1119,6 +1135,8 @@
     <Output valueReference="92" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="93" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="94" dependencies=""/>
+    <Output valueReference="103" dependencies="4" dependenciesKind="constant"/>
+    <Output valueReference="104" dependencies="5" dependenciesKind="constant"/>
     <ContinuousStateDerivative valueReference="16" dependencies="9 12" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="17" dependencies="9 12" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="18" dependencies="13" dependenciesKind="constant"/>
@@ -1176,7 +1194,9 @@
     <InitialUnknown valueReference="92"/>
     <InitialUnknown valueReference="93"/>
     <InitialUnknown valueReference="94"/>
-    <EventIndicator valueReference="104"/>
-    <EventIndicator valueReference="105"/>
+    <InitialUnknown valueReference="103"/>
+    <InitialUnknown valueReference="104"/>
+    <EventIndicator valueReference="106"/>
+    <EventIndicator valueReference="107"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
-//! The project's FMU loader: unpack a `.fmu` into a temporary folder, read its model
-//! description, load the binary of this platform and resolve the FMI 2.0 functions.
+//! The project's FMU loader: unpack what this platform needs of a `.fmu` into a temporary
+//! folder, read its model description, load the binary of this platform and resolve the
+//! FMI 2.0 functions.
 //! Pure Rust over `zip`, `roxmltree`, `tempfile` and `libloading`: it builds with no system
 //! package. (The `fmi` crate stays in the tests as an independent importer.)
 use std::ffi::CString;
@@ -72,8 +73,14 @@ fn open_library(dir: &Path, identifier: &str) -> Result<Library, String> {
     Ok(Library { api, _lib: lib })
 }
 
-/// Unpack the zip archive at `path` (an FMU, an SSP) into a new temporary folder.
-pub(super) fn unpack(path: &Path, prefix: &str) -> Result<tempfile::TempDir, String> {
+/// Unpack the entries of the zip archive at `path` (an FMU, an SSP) whose names `keep`
+/// accepts into a new temporary folder. An entry whose name would leave the folder (an
+/// absolute path, `..`) is an error, kept or not.
+pub(super) fn unpack(
+    path: &Path,
+    prefix: &str,
+    keep: impl Fn(&str) -> bool,
+) -> Result<tempfile::TempDir, String> {
     let file =
         std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
     let mut zip = zip::ZipArchive::new(file)
@@ -82,15 +89,43 @@ pub(super) fn unpack(path: &Path, prefix: &str) -> Result<tempfile::TempDir, Str
         .prefix(prefix)
         .tempdir()
         .map_err(|e| format!("cannot make a temporary folder: {e}"))?;
-    zip.extract(dir.path())
-        .map_err(|e| format!("cannot unpack {}: {e}", path.display()))?;
+    let fail = |e: &dyn std::fmt::Display| format!("cannot unpack {}: {e}", path.display());
+    for i in 0..zip.len() {
+        let mut entry = zip.by_index(i).map_err(|e| fail(&e))?;
+        let Some(relative) = entry.enclosed_name() else {
+            return Err(fail(&format!(
+                "{:?} is not a path inside the archive",
+                entry.name()
+            )));
+        };
+        if !keep(entry.name()) {
+            continue;
+        }
+        let out = dir.path().join(relative);
+        if entry.is_dir() {
+            std::fs::create_dir_all(&out).map_err(|e| fail(&e))?;
+            continue;
+        }
+        if let Some(parent) = out.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| fail(&e))?;
+        }
+        let mut w = std::fs::File::create(&out).map_err(|e| fail(&e))?;
+        std::io::copy(&mut entry, &mut w).map_err(|e| fail(&e))?;
+    }
     Ok(dir)
+}
+
+/// The entries of an FMU an importer on this platform needs: the model description, the
+/// resources and this platform's binaries (not other platforms', sources or documentation).
+fn needed_by_this_platform(name: &str) -> bool {
+    let binaries = format!("binaries/{}/", PLATFORM.0);
+    name == "modelDescription.xml" || name.starts_with("resources/") || name.starts_with(&binaries)
 }
 
 impl Fmu {
     /// Unpack and load the FMU at `path`.
     pub fn load(path: &Path) -> Result<Fmu, String> {
-        let dir = unpack(path, "origami-fmu-")?;
+        let dir = unpack(path, "origami-fmu-", needed_by_this_platform)?;
         let mut xml = String::new();
         std::fs::File::open(dir.path().join("modelDescription.xml"))
             .and_then(|mut f| f.read_to_string(&mut xml))
@@ -146,5 +181,63 @@ impl Fmu {
             Some(&self.resources),
             std::env::var_os("ORIGAMI_FMU_LOG").is_some(),
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    fn archive(names: &[&str]) -> tempfile::NamedTempFile {
+        let f = tempfile::NamedTempFile::new().unwrap();
+        let mut z = zip::ZipWriter::new(f.reopen().unwrap());
+        for n in names {
+            z.start_file(*n, zip::write::SimpleFileOptions::default())
+                .unwrap();
+            z.write_all(n.as_bytes()).unwrap();
+        }
+        z.finish().unwrap();
+        f
+    }
+
+    #[test]
+    fn an_fmu_is_unpacked_as_far_as_this_platform_needs() {
+        let (platform, _) = PLATFORM;
+        let ours = format!("binaries/{platform}/M.so");
+        let a = archive(&[
+            "modelDescription.xml",
+            &ours,
+            "binaries/other64/M.dll",
+            "resources/table.csv",
+            "documentation/index.html",
+            "sources/model.c",
+        ]);
+        let dir = unpack(a.path(), "origami-test-", needed_by_this_platform).unwrap();
+        let has = |n: &str| dir.path().join(n).is_file();
+        for n in ["modelDescription.xml", ours.as_str(), "resources/table.csv"] {
+            assert!(has(n), "{n} missing");
+            assert_eq!(std::fs::read_to_string(dir.path().join(n)).unwrap(), n);
+        }
+        for n in [
+            "binaries/other64/M.dll",
+            "documentation/index.html",
+            "sources/model.c",
+        ] {
+            assert!(!has(n), "{n} unpacked");
+        }
+        // Everything, for an archive whose every file is read (an SSP).
+        let all = unpack(a.path(), "origami-test-", |_| true).unwrap();
+        assert!(all.path().join("sources/model.c").is_file());
+    }
+
+    #[test]
+    fn an_entry_that_leaves_the_folder_is_refused() {
+        let a = archive(&["modelDescription.xml", "../outside.txt"]);
+        let e = unpack(a.path(), "origami-test-", |_| false).unwrap_err();
+        assert!(
+            e.contains("outside.txt") && e.contains("not a path inside"),
+            "{e}"
+        );
     }
 }

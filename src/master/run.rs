@@ -5,13 +5,15 @@
 use std::time::{Duration, Instant};
 
 use super::cs::CsSim;
+use super::description::VarType;
 use super::instance::Interface;
 use super::loader::Fmu;
 use super::me::{initialize, MeSim};
 use super::record::{Recorder, Trajectory};
-use super::scenario::{Patch, Scenario, Where};
+use super::scenario::{Forcing, Patch, Scenario, Via, Where};
 use super::system::{Block, System};
 use crate::integrate::{Options, Stats};
+use crate::robot_fmu::{built_in_forcing_values, BUILT_IN_FORCING};
 use crate::terrain::{SoilForcing, TerrainParams};
 
 /// The soil patches as a block of the master: the forcing acts on a wheel while its contact
@@ -44,6 +46,20 @@ impl Block for Terrain {
     }
 }
 
+/// Whether a forcing that acts all the time is applied by the FMU's built-in soil force: with
+/// `via = "auto"` when the FMU declares its parameters (the robot's `delta1` .. `rho`). In
+/// Model Exchange that is the forcing through the inputs bit for bit, without an input set per
+/// evaluation; in Co-Simulation it is exact inside every step, where inputs are only ramped.
+pub fn built_in_forcing(fmu: &Fmu, f: &Forcing) -> bool {
+    f.place == Where::Always
+        && f.via == Via::Auto
+        && BUILT_IN_FORCING.iter().all(|n| {
+            fmu.md
+                .variable(n)
+                .is_ok_and(|v| v.causality == "parameter" && v.var_type == VarType::Real)
+        })
+}
+
 /// The component name of the FMU in a scenario's system.
 pub const COMPONENT: &str = "robot";
 
@@ -70,6 +86,21 @@ pub fn scenario_system_with<'a>(
     for (k, v) in sc.parameters.iter().chain(&sc.start) {
         inst.set_number(k, *v)?;
     }
+    if let Some(f) = sc.forcing.filter(|f| built_in_forcing(fmu, f)) {
+        if let Some((k, _)) = sc
+            .parameters
+            .iter()
+            .find(|(k, _)| BUILT_IN_FORCING.contains(&k.as_str()))
+        {
+            return Err(format!(
+                "[parameters] {k} and [forcing] where = \"always\" both set the FMU's built-in \
+                 soil force (via = \"inputs\" applies the forcing through F_A, F_B)"
+            ));
+        }
+        for (k, v) in built_in_forcing_values(&f.soil()) {
+            inst.set_number(k, v)?;
+        }
+    }
     let mut sys = System::new();
     sys.add_fmu(inst);
     for (k, s) in &sc.inputs {
@@ -77,6 +108,7 @@ pub fn scenario_system_with<'a>(
     }
     if let Some(f) = sc.forcing {
         match f.place {
+            Where::Always if built_in_forcing(fmu, &f) => {}
             Where::Always => {
                 sys.drive(&format!("{COMPONENT}.F_A"), f.signal(true))?;
                 sys.drive(&format!("{COMPONENT}.F_B"), f.signal(false))?;

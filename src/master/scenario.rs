@@ -14,7 +14,8 @@
 //! [start]                   # start values of states or other variables
 //! [inputs]                  # a number, or { offset, sines = [[a, omega, phase]], ramps = [[t0, t1, rise]], steps = [[t, height]] }
 //! [profile]                 # time = [...] and a column per input: piecewise linear
-//! [forcing]                 # the paper's soil force delta1 sin(omega1 t + rho) + delta2 sin(omega2 t + rho) on F_A, F_B
+//! [forcing]                 # the paper's soil force delta1 sin(omega1 t + rho) + delta2 sin(omega2 t + rho) on F_A, F_B;
+//!                           # where = "always": the FMU's built-in force if it has one, or via = "inputs"
 //! [terrain]                 # patches = [[x_min, x_max, y_min, y_max], ...] where the forcing acts
 //! [sweep]                   # key = "...", values = [...] or linspace = [first, last, count]
 //! [analysis]                # transient, window_end, section_period, lyapunov, spectrum, asymmetry, lyapunov_d0
@@ -140,6 +141,19 @@ pub enum Where {
     Always,
 }
 
+/// How the master applies a forcing that acts all the time (`where = "always"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Via {
+    /// The FMU's built-in soil force (its parameters delta1 .. rho) when it declares one,
+    /// else the inputs F_A, F_B.
+    #[default]
+    Auto,
+    /// The inputs F_A, F_B, set by the master at every evaluation (Model Exchange) or
+    /// communication point (Co-Simulation).
+    Inputs,
+}
+
 /// The soil force of Sec. 5 of the paper, per wheel i:
 /// F_i = delta1 sin(omega1 t + rho) + delta2_i sin(omega2 t + rho).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
@@ -159,6 +173,8 @@ pub struct Forcing {
     pub delta2_b: f64,
     #[serde(default)]
     pub rho: f64,
+    #[serde(default)]
+    pub via: Via,
 }
 
 impl Forcing {
@@ -274,6 +290,15 @@ impl Scenario {
                 inputs.push((name, s));
             }
             profile_time = p.time;
+        }
+        if let Some(fc) = f
+            .forcing
+            .filter(|fc| fc.via != Via::Auto && fc.place != Where::Always)
+        {
+            return Err(format!(
+                "[forcing] via = {:?} applies to where = \"always\" only",
+                fc.via
+            ));
         }
         let forcing = f.forcing.filter(|fc| fc.place != Where::None);
         if forcing.is_some() {

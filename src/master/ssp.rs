@@ -91,7 +91,7 @@ fn read_text(path: &Path) -> Result<String, String> {
 impl Ssp {
     /// Unpack and read the archive at `path`.
     pub fn read(path: &Path) -> Result<Ssp, String> {
-        let dir = super::loader::unpack(path, "origami-ssp-")?;
+        let dir = super::loader::unpack(path, "origami-ssp-", |_| true)?;
         Ssp::from_folder(dir).map_err(|e| format!("{}: {e}", path.display()))
     }
 

@@ -65,6 +65,9 @@ pub struct Outputs<S = Real> {
     pub p_motor: S,
     pub p_soil: S,
     pub p_diss: S,
+    /// The soil forces on the radius coordinates the equations saw [N] (F_A, F_B in Eq. 30).
+    pub f_a: S,
+    pub f_b: S,
 }
 
 impl Robot {
@@ -188,6 +191,8 @@ impl Robot {
             p_motor: d.tau_a * oa + d.tau_b * ob,
             p_soil: u.f_a * ra + u.f_b * rb,
             p_diss: (oa * oa + ob * ob) * self.p.xi_w + (ra * ra + rb * rb) * self.p.xi,
+            f_a: u.f_a,
+            f_b: u.f_b,
         }
     }
 }

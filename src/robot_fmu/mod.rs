@@ -71,6 +71,27 @@ pub const BUILT_IN_FORCING_OFF: SoilForcing = SoilForcing {
     rho: 0.0,
 };
 
+/// The names of the built-in soil force's parameters.
+pub const BUILT_IN_FORCING: [&str; 6] =
+    ["delta1", "omega1", "delta2_A", "delta2_B", "omega2", "rho"];
+
+/// The built-in soil force's parameters set to `f`, by name, read through the variable
+/// table's getters: what an instance needs to apply `f` itself.
+pub fn built_in_forcing_values(f: &SoilForcing) -> Vec<(&'static str, f64)> {
+    let p = FmuParams {
+        forcing: *f,
+        ..FmuParams::default()
+    };
+    VARIABLES
+        .iter()
+        .filter(|v| BUILT_IN_FORCING.contains(&v.name))
+        .filter_map(|v| match v.access {
+            crate::fmu::Access::Param { get, .. } => Some((v.name, get(&p))),
+            _ => None,
+        })
+        .collect()
+}
+
 /// The robot model as an FMU model.
 #[derive(Clone, Copy)]
 pub struct RobotFmu {
@@ -470,4 +491,32 @@ pub fn state_vr(i: usize) -> u32 {
 /// Value reference of the derivative of state `i`.
 pub fn derivative_vr(i: usize) -> u32 {
     INFO.derivative_vr(i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_built_in_forcing_values_set_the_forcing_through_the_table() {
+        let f = SoilForcing {
+            delta1: 3.0,
+            omega1: 150.0,
+            delta2: [0.25, 1.75],
+            omega2: 320.0,
+            rho: 0.4,
+        };
+        let values = built_in_forcing_values(&f);
+        let names: Vec<&str> = values.iter().map(|(n, _)| *n).collect();
+        assert_eq!(names.len(), BUILT_IN_FORCING.len(), "{names:?}");
+        let mut p = FmuParams::default();
+        for (name, value) in values {
+            let v = VARIABLES.iter().find(|v| v.name == name).unwrap();
+            let crate::fmu::Access::Param { set, .. } = v.access else {
+                panic!("{name} is not a parameter");
+            };
+            set(&mut p, value);
+        }
+        assert_eq!(p.forcing, f);
+    }
 }

@@ -661,4 +661,19 @@ pub static VARIABLES: &[V] = &[
         "Built-in soil force: phase of both harmonics",
         forcing.rho
     ),
+    // The soil forces the equations see, appended after the built-in force's parameters.
+    output!(
+        "F_A_applied",
+        "N",
+        "Soil force on the radius of wheel A that the equations see: the input F_A plus the \
+         built-in soil force",
+        |o| o.f_a
+    ),
+    output!(
+        "F_B_applied",
+        "N",
+        "Soil force on the radius of wheel B that the equations see: the input F_B plus the \
+         built-in soil force",
+        |o| o.f_b
+    ),
 ];

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use serde_json::{json, Map, Value};
 
+use origami_robot::master::scenario::Where;
 use origami_robot::master::ssp::Ssp;
 use origami_robot::master::{
     self, lyapunov, Fmu, Interface, MeSim, Recorder, RunOptions, Scenario, Trajectory,
@@ -110,6 +111,16 @@ fn run_scenario(
             println!("  wrote {} and {}", csv.display(), svg.display());
         }
         summary_text(&r.trajectory)?;
+        if let Some(f) = case.forcing.filter(|f| f.place == Where::Always) {
+            println!(
+                "  soil force (always)    = {}",
+                if master::run::built_in_forcing(&fmu, &f) {
+                    "the FMU's built-in force (parameters delta1 .. rho)"
+                } else {
+                    "the inputs F_A, F_B, set by the master"
+                }
+            );
+        }
         match o.interface {
             Interface::ModelExchange => {
                 let s = r.stats;
