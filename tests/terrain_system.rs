@@ -286,3 +286,27 @@ fn a_scenario_with_the_terrain_fmu_is_the_run_with_the_terrain_block() {
         "the block's own uncertainty {own} m, against {after} m"
     );
 }
+
+/// A forcing that acts all the time goes to an FMU's built-in soil force only when the FMU
+/// declares its parameters and the inputs F_A, F_B: the robot does, the terrain (whose F_A,
+/// F_B are outputs) does not, although it has parameters of the same names.
+#[test]
+fn only_an_fmu_with_the_soil_force_inputs_takes_the_built_in_forcing() {
+    let always = Scenario::parse(
+        "name = \"t\"\nstop_time = 1.0\noutput_interval = 0.1\n[forcing]\nwhere = \"always\"\n",
+    )
+    .unwrap()
+    .forcing
+    .unwrap();
+    let (robot, terrain) = (loaded("OrigamiRobot"), loaded("Terrain"));
+    assert!(terrain
+        .md
+        .variable("delta1")
+        .is_ok_and(|v| v.causality == "parameter"));
+    assert!(origami_robot::master::run::built_in_forcing(
+        &robot, &always
+    ));
+    assert!(!origami_robot::master::run::built_in_forcing(
+        &terrain, &always
+    ));
+}

@@ -40,6 +40,13 @@ pub struct Options {
     pub method: Option<super::Method>,
 }
 
+impl Options {
+    /// `method`, or the method for `rtol` ([`super::method_for`]).
+    pub fn chosen_method(&self) -> super::Method {
+        self.method.unwrap_or_else(|| super::method_for(self.rtol))
+    }
+}
+
 impl Default for Options {
     fn default() -> Self {
         Options {

@@ -47,8 +47,7 @@ macro_rules! each {
 impl Integrator {
     /// `options.method`, or the method for `options.rtol` ([`method_for`]).
     pub fn for_tolerance(nx: usize, options: Options) -> Integrator {
-        let method = options.method.unwrap_or_else(|| method_for(options.rtol));
-        Integrator::with_method(method, nx, options)
+        Integrator::with_method(options.chosen_method(), nx, options)
     }
 
     pub fn dopri5(nx: usize, options: Options) -> Integrator {
@@ -124,8 +123,7 @@ impl Integrator {
             atol,
             ..self.options()
         };
-        let method = options.method.unwrap_or_else(|| method_for(rtol));
-        let switched = self.switch_to(method, options);
+        let switched = self.switch_to(options.chosen_method(), options);
         each!(&mut self.pair, ig => ig.options = options);
         switched
     }

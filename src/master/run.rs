@@ -47,17 +47,20 @@ impl Block for Terrain {
 }
 
 /// Whether a forcing that acts all the time is applied by the FMU's built-in soil force: with
-/// `via = "auto"` when the FMU declares its parameters (the robot's `delta1` .. `rho`). In
-/// Model Exchange that is the forcing through the inputs bit for bit, without an input set per
-/// evaluation; in Co-Simulation it is exact inside every step, where inputs are only ramped.
+/// `via = "auto"` when the FMU declares its parameters (the robot's `delta1` .. `rho`) and
+/// the inputs F_A, F_B it adds the force to. In Model Exchange that is the forcing through
+/// the inputs bit for bit, without an input set per evaluation; in Co-Simulation it is exact
+/// inside every step, where inputs are only ramped.
 pub fn built_in_forcing(fmu: &Fmu, f: &Forcing) -> bool {
+    let declares = |name: &str, causality: &str| {
+        fmu.md
+            .variable(name)
+            .is_ok_and(|v| v.causality == causality && v.var_type == VarType::Real)
+    };
     f.place == Where::Always
         && f.via == Via::Auto
-        && BUILT_IN_FORCING.iter().all(|n| {
-            fmu.md
-                .variable(n)
-                .is_ok_and(|v| v.causality == "parameter" && v.var_type == VarType::Real)
-        })
+        && BUILT_IN_FORCING.iter().all(|n| declares(n, "parameter"))
+        && SOIL_FORCES.iter().all(|n| declares(n, "input"))
 }
 
 /// The component name of the FMU in a scenario's system.
@@ -302,14 +305,17 @@ fn same_time(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(1.0)
 }
 
-/// The output interval, at most a hundredth of the period of the fastest sinusoid driven.
-pub fn default_communication_step(sc: &Scenario) -> f64 {
+/// The output interval, at most a hundredth of the period of the fastest sinusoid the
+/// master drives: the inputs' and the forcing's, unless the FMU applies the forcing itself
+/// (`built_in`, [`built_in_forcing`]: exact inside its steps).
+pub fn default_communication_step(sc: &Scenario, built_in: bool) -> f64 {
     let w = sc
         .inputs
         .iter()
         .map(|(_, s)| s.max_omega())
         .chain(
             sc.forcing
+                .filter(|_| !built_in)
                 .map(|f| f.signal(true).max_omega().max(f.signal(false).max_omega())),
         )
         .fold(0.0, f64::max);
@@ -381,9 +387,9 @@ fn run_into(
         if opts.lyapunov {
             return Err("the Lyapunov estimate needs Model Exchange".into());
         }
-        let h = opts
-            .communication_step
-            .unwrap_or_else(|| default_communication_step(sc));
+        let h = opts.communication_step.unwrap_or_else(|| {
+            default_communication_step(sc, sc.forcing.is_some_and(|f| built_in_forcing(fmu, &f)))
+        });
         let mut sim = CsSim::new(sys, 0.0);
         rec.sample(&mut sim.sys, 0.0)?;
         let mut next_out = 1;
@@ -530,16 +536,18 @@ mod tests {
 
     #[test]
     fn the_communication_step_resolves_the_fastest_sinusoid() {
-        assert_eq!(default_communication_step(&sc("")), 0.01);
+        assert_eq!(default_communication_step(&sc(""), false), 0.01);
         let forced = sc("[forcing]\nwhere = \"always\"\n");
         let want = 2.0 * std::f64::consts::PI / 300.0 / 100.0;
-        assert!((default_communication_step(&forced) - want).abs() < 1e-15);
+        assert!((default_communication_step(&forced, false) - want).abs() < 1e-15);
+        // A forcing the FMU applies itself leaves the output interval.
+        assert_eq!(default_communication_step(&forced, true), 0.01);
         let input = sc("[inputs]\nT_A = { offset = 300.0, sines = [[1.0, 5000.0, 0.0]] }\n");
         let want = 2.0 * std::f64::consts::PI / 5000.0 / 100.0;
-        assert!((default_communication_step(&input) - want).abs() < 1e-15);
+        assert!((default_communication_step(&input, true) - want).abs() < 1e-15);
         // Slow sinusoids leave the output interval.
         let slow = sc("[inputs]\nT_A = { offset = 300.0, sines = [[1.0, 1.0, 0.0]] }\n");
-        assert_eq!(default_communication_step(&slow), 0.01);
+        assert_eq!(default_communication_step(&slow, false), 0.01);
     }
 
     #[test]

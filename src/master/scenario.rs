@@ -26,7 +26,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::signal::{Analytic, Signal};
-use crate::integrate::{method_for, Method};
+use crate::integrate::Method;
 use crate::terrain::SoilForcing;
 
 fn default_rtol() -> f64 {
@@ -238,7 +238,7 @@ pub struct Scenario {
     pub output_interval: f64,
     pub rtol: f64,
     pub atol: f64,
-    /// The Model Exchange integrator (None: chosen by rtol, [`method_for`]).
+    /// The Model Exchange integrator (None: chosen by rtol, [`crate::integrate::method_for`]).
     pub method: Option<Method>,
     pub parameters: Vec<(String, f64)>,
     pub start: Vec<(String, f64)>,
@@ -370,9 +370,15 @@ impl Scenario {
         Ok(sc)
     }
 
-    /// The Model Exchange integrator of the runs: `method`, or the one for `rtol`.
+    /// The Model Exchange integrator of the runs at the scenario's own tolerances (as the
+    /// runner runs them): `method`, or the one for `rtol`.
     pub fn integrator(&self) -> Method {
-        self.method.unwrap_or_else(|| method_for(self.rtol))
+        crate::integrate::Options {
+            rtol: self.rtol,
+            method: self.method,
+            ..Default::default()
+        }
+        .chosen_method()
     }
 
     pub fn validate(&self) -> Result<(), String> {
@@ -614,6 +620,16 @@ mod tests {
     }
 
     #[test]
+    fn a_linspace_sweep_runs_from_first_to_last() {
+        let sweep =
+            |l: &str| Scenario::parse(&format!("{MIN}[sweep]\nkey = \"xi\"\nlinspace = {l}\n"));
+        let values = sweep("[1.0, 3.0, 5]").unwrap().sweep.unwrap().values;
+        assert_eq!(values, vec![1.0, 1.5, 2.0, 2.5, 3.0]);
+        let e = sweep("[1.0, 3.0, 1]").unwrap_err();
+        assert!(e.contains("count >= 2"), "{e}");
+    }
+
+    #[test]
     fn inconsistent_scenarios_are_refused() {
         for (extra, why) in [
             ("[forcing]\nwhere = \"patches\"\n", "needs [terrain]"),
@@ -636,10 +652,24 @@ mod tests {
             ("[analysis]\ntransient = 3.0\n", "transient"),
             ("[sweep]\nkey = \"rho\"\n", "values or linspace"),
             ("[forcing]\nwhere = \"sometimes\"\n", "sometimes"),
+            (
+                "[forcing]\nwhere = \"none\"\nvia = \"inputs\"\n",
+                "via = Inputs applies to where = \"always\" only",
+            ),
+            ("[forcing]\nwhere = \"always\"\nvia = \"fmu\"\n", "fmu"),
         ] {
             let e = Scenario::parse(&format!("{MIN}{extra}")).unwrap_err();
             assert!(e.contains(why), "{extra}: {e}");
         }
+        for via in ["inputs", "auto"] {
+            let text = format!("{MIN}[forcing]\nwhere = \"always\"\nvia = \"{via}\"\n");
+            let f = Scenario::parse(&text).unwrap().forcing.unwrap();
+            assert_eq!(f.via == Via::Inputs, via == "inputs", "{text}");
+        }
+        Scenario::parse(&format!(
+            "{MIN}[forcing]\nwhere = \"none\"\nvia = \"auto\"\n"
+        ))
+        .unwrap();
         let e =
             Scenario::parse("name = \"s\"\nstop_time = -1.0\noutput_interval = 0.5\n").unwrap_err();
         assert!(e.contains("stop_time"), "{e}");
