@@ -89,7 +89,8 @@ pub fn scenario_system_with<'a>(
     for (k, v) in sc.parameters.iter().chain(&sc.start) {
         inst.set_number(k, *v)?;
     }
-    if let Some(f) = sc.forcing.filter(|f| built_in_forcing(fmu, f)) {
+    let built_in = sc.forcing.is_some_and(|f| built_in_forcing(fmu, &f));
+    if let Some(f) = sc.forcing.filter(|_| built_in) {
         if let Some((k, _)) = sc
             .parameters
             .iter()
@@ -111,7 +112,7 @@ pub fn scenario_system_with<'a>(
     }
     if let Some(f) = sc.forcing {
         match f.place {
-            Where::Always if built_in_forcing(fmu, &f) => {}
+            Where::Always if built_in => {}
             Where::Always => {
                 sys.drive(&format!("{COMPONENT}.F_A"), f.signal(true))?;
                 sys.drive(&format!("{COMPONENT}.F_B"), f.signal(false))?;
