@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Steering"
-  guid="{41ad1e89-9356-ea7b-8e9a-b377bda4407f}"
+  guid="{a596a756-974e-2cd3-c024-d386585db9b5}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -527,7 +527,7 @@
     <ScalarVariable
       name="omega_mismatch"
       valueReference="44"
-      description="Yaw rate that contradicts a straight phase estimate"
+      description="Yaw rate that contradicts a straight phase estimate; a turn estimate needs at least this, the estimated way"
       causality="parameter"
       variability="fixed"
       initial="exact">

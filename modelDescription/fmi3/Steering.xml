@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Steering"
-  instantiationToken="{fe12ffe8-f472-4375-3c7e-830f68fed902}"
+  instantiationToken="{64d7b8f7-de2e-7123-cfce-b0f833accd30}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -520,7 +520,7 @@
     <Float64
       name="omega_mismatch"
       valueReference="44"
-      description="Yaw rate that contradicts a straight phase estimate"
+      description="Yaw rate that contradicts a straight phase estimate; a turn estimate needs at least this, the estimated way"
       causality="parameter"
       variability="fixed"
       initial="exact"

@@ -320,15 +320,22 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
         check_len("the state vector", x.len(), M::info().nx)?;
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        // One pass: are they finite, and are they the values already set (importers often
+        // set the same values again: the cache is kept then)?
+        let (mut finite, mut same) = (true, true);
+        for (a, b) in x.iter().zip(&self.x) {
+            finite &= a.is_finite();
+            same &= a.to_bits() == b.to_bits();
+        }
+        if !finite {
+            let i = x.iter().position(|v| !v.is_finite()).unwrap_or(0);
             let name = M::info().variables[M::info().state_vr(i) as usize].name;
             return Err(Problem::error(format!(
                 "state {name} = {} is not a finite number",
                 x[i]
             )));
         }
-        // Importers often set the same values again: keep the cache then.
-        if !same_bits(x, &self.x) {
+        if !same {
             self.x.copy_from_slice(x);
             self.invalidate();
         }

@@ -300,9 +300,7 @@ impl Dop853 {
         self.stage.fill(0.0);
         for (a, k) in A[s][..s].iter().zip(&self.k) {
             if *a != 0.0 {
-                for (st, kj) in self.stage.iter_mut().zip(k) {
-                    *st += a * kj;
-                }
+                axpy(&mut self.stage, *a, k);
             }
         }
         for (st, xi) in self.stage.iter_mut().zip(x) {
@@ -341,10 +339,8 @@ impl Dop853 {
         for (m, d) in D.iter().enumerate() {
             let r = &mut self.rcont[4 + m];
             r.fill(0.0);
-            for (j, dj) in d.iter().enumerate() {
-                for (ri, kj) in r.iter_mut().zip(&self.k[j]) {
-                    *ri += dj * kj;
-                }
+            for (dj, kj) in d.iter().zip(&self.k) {
+                axpy(r, *dj, kj);
             }
             for ri in r.iter_mut() {
                 *ri *= h;
@@ -461,14 +457,10 @@ impl Dop853 {
             let (b, e) = (B[j], E5[j]);
             let k = &self.k[j];
             if b != 0.0 {
-                for (s, kj) in self.x_new.iter_mut().zip(k) {
-                    *s += b * kj;
-                }
+                axpy(&mut self.x_new, b, k);
             }
             if e != 0.0 {
-                for (s, kj) in self.stage.iter_mut().zip(k) {
-                    *s += e * kj;
-                }
+                axpy(&mut self.stage, e, k);
             }
         }
         let (mut sum5, mut sum3) = (0.0, 0.0);
@@ -488,5 +480,16 @@ impl Dop853 {
         let deno = if deno > 0.0 { deno } else { 1.0 };
         let err = h * sum5 / (x.len().max(1) as f64 * deno).sqrt();
         Ok(if err.is_finite() { err } else { f64::INFINITY })
+    }
+}
+
+/// y += a x over the common length (one pass of a stage sum; the slices do not alias, so the
+/// loop vectorises without run-time overlap checks).
+#[inline(always)]
+fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    let n = y.len().min(x.len());
+    let (y, x) = (&mut y[..n], &x[..n]);
+    for i in 0..n {
+        y[i] += a * x[i];
     }
 }

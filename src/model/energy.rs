@@ -103,8 +103,12 @@ impl Robot {
         t_b: S,
         h: S,
     ) -> PotentialParts<S> {
-        let wa = self.wheel.shape(x[idx::R_A], t_a);
-        let wb = self.wheel.shape(x[idx::R_B], t_b);
+        let wa = self
+            .wheel
+            .energies(&self.wheel.shape(x[idx::R_A], t_a), t_a);
+        let wb = self
+            .wheel
+            .energies(&self.wheel.shape(x[idx::R_B], t_b), t_b);
         PotentialParts {
             sma_a: wa.e_sma,
             sma_b: wb.e_sma,
@@ -132,8 +136,8 @@ impl Robot {
         let w = roll_geometry(r_a, r_b, self.p.chassis.d).w;
         let oa = (v - w * om) / r_a;
         let ob = (v + w * om) / r_b;
-        let wa = self.wheel.shape(r_a, u.t_a);
-        let wb = self.wheel.shape(r_b, u.t_b);
+        let wa = self.wheel.energies(&self.wheel.shape(r_a, u.t_a), u.t_a);
+        let wb = self.wheel.energies(&self.wheel.shape(r_b, u.t_b), u.t_b);
         PowerBalance {
             motor: tau[0] * oa + tau[1] * ob,
             soil: u.f_a * ra + u.f_b * rb,

@@ -137,8 +137,9 @@ impl<'a> Lagrange8<'a> {
         let zg = q[8] + rbar * c;
         let za = zg - s * p.chassis.d;
         let zb = zg + s * p.chassis.d;
-        let wa = rb.wheel().shape(q[4], t_a);
-        let wb = rb.wheel().shape(q[5], t_b);
+        let wheel = rb.wheel();
+        let wa = wheel.energies(&wheel.shape(q[4], t_a), t_a);
+        let wb = wheel.energies(&wheel.shape(q[5], t_b), t_b);
         (zg * p.chassis.m_g + (za + zb) * p.wheel.m_w) * p.g
             + wa.e_sma
             + wa.e_bias

@@ -160,7 +160,10 @@ impl Robot {
         const NAMES: [&str; NX] = [
             "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
         ];
-        super::params_check::all_finite(NAMES.into_iter().zip(x.iter().copied()))?;
+        // The names are only gathered for an error (this runs at every evaluation).
+        if !x.iter().all(|v| v.is_finite()) {
+            super::params_check::all_finite(NAMES.into_iter().zip(x.iter().copied()))?;
+        }
         u.check()?;
         self.wheel.cell.check("R_A", x[idx::R_A])?;
         self.wheel.cell.check("R_B", x[idx::R_B])?;

@@ -33,11 +33,17 @@ pub struct WheelShape<S> {
     pub l2_r: S,
     pub l2_rr: S,
     pub inertia: WheelInertia<S>,
+    /// d(e_sma + e_bias)/dR of [`WheelEnergies`] [N].
+    pub force_r: S,
+}
+
+/// The actuators' energies at one radius and temperature (not needed by the equations of
+/// motion, which take the force [`WheelShape::force_r`]).
+#[derive(Debug, Clone, Copy)]
+pub struct WheelEnergies<S> {
     /// Actuator potential energy of the wheel (all SMA springs + bias spring) [J].
     pub e_sma: S,
     pub e_bias: S,
-    /// d(e_sma + e_bias)/dR [N].
-    pub force_r: S,
     /// d e_sma / dT [J/K].
     pub e_sma_t: S,
 }
@@ -99,14 +105,12 @@ impl Wheel {
         }
     }
 
-    /// Shape, energies and inertia at radius R and SMA temperature T (no range check).
+    /// Shape, actuator force and inertia at radius R and SMA temperature T (no range check).
     #[inline]
     pub fn shape<S: Scalar>(&self, r: S, t: S) -> WheelShape<S> {
         let [l2, l2_r, l2_rr] = self.cell.l2_derivatives(r);
         let l1 = r * self.l1_r;
         let u = l1 - self.l1_0;
-        let e_sma = self.sma.energy(u, t) * self.n_sma;
-        let e_bias = self.bias.energy(l2);
         let force_r =
             self.sma.force(u, t) * (self.n_sma * self.l1_r) + self.bias.force_l2(l2) * l2_r;
         WheelShape {
@@ -115,9 +119,17 @@ impl Wheel {
             l2_r,
             l2_rr,
             inertia: self.inertia(r, l2, l2_r, l2_rr),
-            e_sma,
-            e_bias,
             force_r,
+        }
+    }
+
+    /// The actuators' energies of a wheel of shape `w` at SMA temperature T (Eqs. 27-28).
+    #[inline]
+    pub fn energies<S: Scalar>(&self, w: &WheelShape<S>, t: S) -> WheelEnergies<S> {
+        let u = w.l1 - self.l1_0;
+        WheelEnergies {
+            e_sma: self.sma.energy(u, t) * self.n_sma,
+            e_bias: self.bias.energy(w.l2),
             e_sma_t: self.sma.energy_t(u) * self.n_sma,
         }
     }

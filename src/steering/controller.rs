@@ -246,10 +246,26 @@ impl Steering {
                 }
             };
         }
-        // The yaw rate must agree with the estimate: equal definite phases drive straight.
-        // A sustained turn says one wheel is not what the estimate thinks.
-        let straight_estimate = s.phase[0] == s.phase[1] && s.phase[0] != Phase::Uncertain;
-        if straight_estimate && s.yaw_rate.abs() > p.omega_mismatch {
+        // The yaw rate must agree with the estimate: equal definite phases drive straight,
+        // A closed and B open turns left (B closed, A open: right) at about twice
+        // omega_mismatch. A sustained turn, or a turn too slow or the wrong way, says a wheel
+        // is not what its temperature suggests: a soil force can snap a wheel to another
+        // branch mechanically (docs/STEERING.md §2).
+        let definite = s.phase.iter().all(|&ph| ph != Phase::Uncertain);
+        let straight_estimate = definite && s.phase[0] == s.phase[1];
+        let contradicted = if !definite {
+            false
+        } else if straight_estimate {
+            s.yaw_rate.abs() > p.omega_mismatch
+        } else {
+            let left = if s.phase[0] == Phase::Closed {
+                1.0
+            } else {
+                -1.0
+            };
+            left * s.yaw_rate < p.omega_mismatch
+        };
+        if contradicted {
             s.mismatch_time += p.t_s;
         } else {
             s.mismatch_time = 0.0;
@@ -502,4 +518,63 @@ fn onset_latency(p: &SteeringParams, left: bool, phase: [Phase; 2], temp: [Real;
 
 fn distance(a: [Real; 2], b: [Real; 2]) -> Real {
     (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Samples for `seconds` of a robot at 2 m/s whose yaw changes at `omega` [rad/s], with
+    /// wheel temperatures `temp`, after 1 s with both wheels cold (open for sure).
+    /// Returns the phase estimates of the last sample.
+    fn phases_after(temp: [Real; 2], omega: Real, seconds: Real) -> [Phase; 2] {
+        let p = SteeringParams::default();
+        let mut c = Steering::new(p).unwrap();
+        let (mut x, mut y, mut phi) = (0.0, 0.0, 0.0);
+        let mut out = None;
+        let n_cold = (1.0 / p.t_s) as usize;
+        let n = n_cold + (seconds / p.t_s) as usize;
+        for k in 0..n {
+            let (t, w) = if k < n_cold {
+                ([288.0; 2], 0.0)
+            } else {
+                (temp, omega)
+            };
+            let u = SteeringInputs {
+                x_g: x,
+                y_g: y,
+                phi,
+                t_a: t[0],
+                t_b: t[1],
+            };
+            out = Some(c.sample(&u).unwrap());
+            x += 2.0 * phi.cos() * p.t_s;
+            y += 2.0 * phi.sin() * p.t_s;
+            phi += w * p.t_s;
+        }
+        let o = out.unwrap();
+        [o.phase_a, o.phase_b]
+    }
+
+    #[test]
+    fn the_yaw_rate_confirms_or_contradicts_the_phase_estimate() {
+        use Phase::{Closed, Open, Uncertain};
+        // A heated closed (350 K), B warm but open by its history (325 K, inside the
+        // hysteresis band): a left turn.
+        let turn = [350.0, 325.0];
+        assert_eq!(phases_after(turn, 0.8, 4.0), [Closed, Open]);
+        // The same estimate without the turn, or with a right turn: a wheel was snapped by
+        // something other than its temperature. Both estimates are dropped; A is closed
+        // again at once by its temperature, B stays uncertain.
+        assert_eq!(phases_after(turn, 0.0, 4.0), [Closed, Uncertain]);
+        assert_eq!(phases_after(turn, -0.8, 4.0), [Closed, Uncertain]);
+        // Not before t_mismatch (1.5 s) of it.
+        assert_eq!(phases_after(turn, 0.0, 1.0), [Closed, Open]);
+        // Mirrored: B closed and A open turns right.
+        assert_eq!(phases_after([325.0, 350.0], -0.8, 4.0), [Open, Closed]);
+        assert_eq!(phases_after([325.0, 350.0], 0.8, 4.0), [Uncertain, Closed]);
+        // Both open inside the band: straight agrees, a sustained turn contradicts it.
+        assert_eq!(phases_after([325.0; 2], 0.0, 4.0), [Open; 2]);
+        assert_eq!(phases_after([325.0; 2], 0.8, 4.0), [Uncertain; 2]);
+    }
 }

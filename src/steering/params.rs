@@ -97,8 +97,9 @@ pub struct SteeringParams {
     pub tau_cool: Real,
     /// Ambient temperature assumed for the onset latency [K]. Default 288.
     pub t_amb: Real,
-    /// A straight phase estimate is contradicted by |yaw rate| > omega_mismatch [rad/s] ...
-    /// Default 0.4 (half the turning rate).
+    /// A straight phase estimate is contradicted by |yaw rate| > omega_mismatch, a turn
+    /// estimate (one wheel closed, the other open) by a yaw rate below omega_mismatch the
+    /// way it should turn [rad/s] ... Default 0.4 (half the turning rate).
     pub omega_mismatch: Real,
     /// ... lasting t_mismatch [s]; both phases then become uncertain. Default 1.5.
     pub t_mismatch: Real,

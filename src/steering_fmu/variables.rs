@@ -249,7 +249,7 @@ pub static VARIABLES: &[V] = with_waypoints!([
     param!(
         "omega_mismatch",
         "rad/s",
-        "Yaw rate that contradicts a straight phase estimate",
+        "Yaw rate that contradicts a straight phase estimate; a turn estimate needs at least this, the estimated way",
         omega_mismatch
     ),
     param!(
