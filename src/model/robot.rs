@@ -361,3 +361,52 @@ impl Robot {
         ]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::state::Inputs;
+    use super::*;
+
+    /// Every state and every input that is not finite is refused by name; finite ones pass.
+    #[test]
+    fn a_non_finite_state_or_input_is_refused_by_name() {
+        let robot = Robot::new(RobotParams::default()).unwrap();
+        let mut x = [0.0; NX];
+        x[idx::R_A] = 0.1418;
+        x[idx::R_B] = 0.1418;
+        x[idx::V] = 2.0;
+        let u = Inputs::default();
+        let mut dx = [0.0; NX];
+        assert!(robot.derivatives(&x, &u, &mut dx).is_ok());
+        let states = [
+            "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+        ];
+        for (i, want) in states.into_iter().enumerate() {
+            for bad in [Real::NAN, Real::INFINITY] {
+                let mut y = x;
+                y[i] = bad;
+                match robot.derivatives(&y, &u, &mut dx) {
+                    Err(ModelError::NonFinite { name, .. }) => assert_eq!(name, want),
+                    r => panic!("state {want} = {bad}: {r:?}"),
+                }
+            }
+        }
+        let inputs = ["T_A", "T_B", "tau_A", "tau_B", "F_A", "F_B", "v_ref"];
+        for (i, want) in inputs.into_iter().enumerate() {
+            let mut v = u;
+            *[
+                &mut v.t_a,
+                &mut v.t_b,
+                &mut v.tau_a,
+                &mut v.tau_b,
+                &mut v.f_a,
+                &mut v.f_b,
+                &mut v.v_ref,
+            ][i] = Real::NAN;
+            match robot.derivatives(&x, &v, &mut dx) {
+                Err(ModelError::NonFinite { name, .. }) => assert_eq!(name, want),
+                r => panic!("input {want} = NaN: {r:?}"),
+            }
+        }
+    }
+}
