@@ -287,7 +287,6 @@ impl Dop853 {
     }
 
     /// Stage s from (t, x) with step h: f(t + c_s h, x + h sum_j a_sj k_j).
-    #[allow(clippy::needless_range_loop)]
     fn eval_stage<S: System>(
         &mut self,
         sys: &mut S,
@@ -296,16 +295,7 @@ impl Dop853 {
         h: f64,
         s: usize,
     ) -> Result<(), EvalError> {
-        // sum_j a_sj k_j stage by stage (vectorised over the states, zero weights skipped).
-        self.stage.fill(0.0);
-        for (a, k) in A[s][..s].iter().zip(&self.k) {
-            if *a != 0.0 {
-                axpy(&mut self.stage, *a, k);
-            }
-        }
-        for (st, xi) in self.stage.iter_mut().zip(x) {
-            *st = xi + h * *st;
-        }
+        stage_point(s, &self.k, x, h, &mut self.stage);
         let stage = std::mem::take(&mut self.stage);
         let r = self.eval(sys, t + C[s] * h, &stage, s);
         self.stage = stage;
@@ -334,16 +324,13 @@ impl Dop853 {
     }
 
     /// The 4 terms of the 7th-order extension from all 16 stages (in the step's order).
-    #[allow(clippy::needless_range_loop)]
     fn high_order_terms(&mut self, h: f64) {
-        for (m, d) in D.iter().enumerate() {
-            let r = &mut self.rcont[4 + m];
-            r.fill(0.0);
-            for (dj, kj) in d.iter().zip(&self.k) {
-                axpy(r, *dj, kj);
-            }
-            for ri in r.iter_mut() {
-                *ri *= h;
+        let (lo, hi) = self.rcont.split_at_mut(4);
+        let n = lo[0].len();
+        let k: [&[f64]; ALL] = std::array::from_fn(|j| &self.k[j][..n]);
+        for (d, r) in D.iter().zip(hi.iter_mut()) {
+            for (i, ri) in r[..n].iter_mut().enumerate() {
+                *ri = weighted_sum::<ALL>(d, &k, i) * h;
             }
         }
     }
@@ -449,29 +436,21 @@ impl Dop853 {
             self.eval_stage(sys, t, x, h, s)?;
         }
         let o = &self.options;
-        // The weighted sums stage by stage (vectorised over the states; each sum in stage
-        // order, zero weights skipped): the slope in `x_new`, err5 in `stage`.
-        self.x_new.fill(0.0);
-        self.stage.fill(0.0);
-        for j in 0..STAGES {
-            let (b, e) = (B[j], E5[j]);
-            let k = &self.k[j];
-            if b != 0.0 {
-                axpy(&mut self.x_new, b, k);
-            }
-            if e != 0.0 {
-                axpy(&mut self.stage, e, k);
-            }
-        }
+        // State by state: the slope (b) into `x_new`, err5 (e) and err3 (b - bhh), each sum
+        // in stage order with the zero weights left out at compile time.
+        let n = x.len();
+        let k: [&[f64]; STAGES] = std::array::from_fn(|j| &self.k[j][..n]);
+        let x_new = &mut self.x_new[..n];
         let (mut sum5, mut sum3) = (0.0, 0.0);
-        for i in 0..x.len() {
-            let (slope, e5) = (self.x_new[i], self.stage[i]);
+        for i in 0..n {
+            let slope = weighted_sum::<STAGES>(&B, &k, i);
+            let e5 = weighted_sum::<STAGES>(&E5, &k, i);
             let mut e3 = slope;
             for &(j, b) in &BHH {
-                e3 -= b * self.k[j][i];
+                e3 -= b * k[j][i];
             }
-            self.x_new[i] = x[i] + h * slope;
-            let scale = o.atol + o.rtol * x[i].abs().max(self.x_new[i].abs());
+            x_new[i] = x[i] + h * slope;
+            let scale = o.atol + o.rtol * x[i].abs().max(x_new[i].abs());
             sum5 += (e5 / scale) * (e5 / scale);
             sum3 += (e3 / scale) * (e3 / scale);
         }
@@ -483,13 +462,48 @@ impl Dop853 {
     }
 }
 
-/// y += a x over the common length (one pass of a stage sum; the slices do not alias, so the
-/// loop vectorises without run-time overlap checks).
+/// sum_{j<S} w_j k_j[i] in stage order, the zero weights left out at compile time (`w` is
+/// one of the tableau's constant rows).
 #[inline(always)]
-fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
-    let n = y.len().min(x.len());
-    let (y, x) = (&mut y[..n], &x[..n]);
+fn weighted_sum<const S: usize>(w: &[f64], k: &[&[f64]; S], i: usize) -> f64 {
+    let mut acc = 0.0;
+    for j in 0..S {
+        if w[j] != 0.0 {
+            acc += w[j] * k[j][i];
+        }
+    }
+    acc
+}
+
+/// x + h sum_{j<S} A[S][j] k_j into `out`, state by state.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn stage_point_of<const S: usize>(k: &[Vec<f64>; ALL], x: &[f64], h: f64, out: &mut [f64]) {
+    let n = out.len();
+    let k: [&[f64]; S] = std::array::from_fn(|j| &k[j][..n]);
     for i in 0..n {
-        y[i] += a * x[i];
+        out[i] = x[i] + h * weighted_sum::<S>(&A[S], &k, i);
+    }
+}
+
+/// The point of stage `s` (1 ..= 11 in the step, 13 ..= 15 for the dense output; 12 is f at
+/// the new point): [`stage_point_of`] for that stage.
+fn stage_point(s: usize, k: &[Vec<f64>; ALL], x: &[f64], h: f64, out: &mut [f64]) {
+    match s {
+        1 => stage_point_of::<1>(k, x, h, out),
+        2 => stage_point_of::<2>(k, x, h, out),
+        3 => stage_point_of::<3>(k, x, h, out),
+        4 => stage_point_of::<4>(k, x, h, out),
+        5 => stage_point_of::<5>(k, x, h, out),
+        6 => stage_point_of::<6>(k, x, h, out),
+        7 => stage_point_of::<7>(k, x, h, out),
+        8 => stage_point_of::<8>(k, x, h, out),
+        9 => stage_point_of::<9>(k, x, h, out),
+        10 => stage_point_of::<10>(k, x, h, out),
+        11 => stage_point_of::<11>(k, x, h, out),
+        13 => stage_point_of::<13>(k, x, h, out),
+        14 => stage_point_of::<14>(k, x, h, out),
+        15 => stage_point_of::<15>(k, x, h, out),
+        _ => unreachable!("DOP853 has no stage point {s}"),
     }
 }

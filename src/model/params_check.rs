@@ -40,6 +40,13 @@ pub fn non_negative(name: &'static str, value: Real) -> Result<(), ModelError> {
     Ok(())
 }
 
+/// Whether every value is finite, without a branch per value (the check of every evaluation):
+/// 0 v is ±0 for a finite v and NaN for an infinite or NaN one, and a NaN survives the sum.
+#[inline(always)]
+pub fn finite(values: &[Real]) -> bool {
+    values.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0
+}
+
 /// Every named value finite, or the error naming the first that is not.
 pub fn all_finite(named: impl IntoIterator<Item = (&'static str, Real)>) -> Result<(), ModelError> {
     for (name, value) in named {

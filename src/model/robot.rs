@@ -161,7 +161,7 @@ impl Robot {
             "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
         ];
         // The names are only gathered for an error (this runs at every evaluation).
-        if !x.iter().all(|v| v.is_finite()) {
+        if !super::params_check::finite(x) {
             super::params_check::all_finite(NAMES.into_iter().zip(x.iter().copied()))?;
         }
         u.check()?;
@@ -382,7 +382,7 @@ mod tests {
             "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
         ];
         for (i, want) in states.into_iter().enumerate() {
-            for bad in [Real::NAN, Real::INFINITY] {
+            for bad in [Real::NAN, Real::INFINITY, Real::NEG_INFINITY] {
                 let mut y = x;
                 y[i] = bad;
                 match robot.derivatives(&y, &u, &mut dx) {
@@ -393,19 +393,21 @@ mod tests {
         }
         let inputs = ["T_A", "T_B", "tau_A", "tau_B", "F_A", "F_B", "v_ref"];
         for (i, want) in inputs.into_iter().enumerate() {
-            let mut v = u;
-            *[
-                &mut v.t_a,
-                &mut v.t_b,
-                &mut v.tau_a,
-                &mut v.tau_b,
-                &mut v.f_a,
-                &mut v.f_b,
-                &mut v.v_ref,
-            ][i] = Real::NAN;
-            match robot.derivatives(&x, &v, &mut dx) {
-                Err(ModelError::NonFinite { name, .. }) => assert_eq!(name, want),
-                r => panic!("input {want} = NaN: {r:?}"),
+            for bad in [Real::NAN, Real::INFINITY, Real::NEG_INFINITY] {
+                let mut v = u;
+                *[
+                    &mut v.t_a,
+                    &mut v.t_b,
+                    &mut v.tau_a,
+                    &mut v.tau_b,
+                    &mut v.f_a,
+                    &mut v.f_b,
+                    &mut v.v_ref,
+                ][i] = bad;
+                match robot.derivatives(&x, &v, &mut dx) {
+                    Err(ModelError::NonFinite { name, .. }) => assert_eq!(name, want),
+                    r => panic!("input {want} = {bad}: {r:?}"),
+                }
             }
         }
     }

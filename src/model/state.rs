@@ -59,12 +59,13 @@ impl Default for Inputs<Real> {
 
 impl Inputs<Real> {
     /// Reject NaN and infinities, naming the variable.
+    #[inline]
     pub fn check(&self) -> Result<(), ModelError> {
         let values = [
             self.t_a, self.t_b, self.tau_a, self.tau_b, self.f_a, self.f_b, self.v_ref,
         ];
         // The names are only gathered for an error (this runs at every evaluation).
-        if values.iter().all(|v| v.is_finite()) {
+        if super::params_check::finite(&values) {
             return Ok(());
         }
         let named = [
