@@ -485,6 +485,52 @@ fn error_norm_is_a_root_mean_square() {
     assert!((h1 - h4).abs() < 1e-12 * h1);
 }
 
+/// The error control is relative to the solution: the oscillator's solution scaled by 2^20
+/// (a linear field, so the scaled start gives the scaled solution; and atol with it; exact
+/// in binary floating point) takes the same steps, and ends at the unscaled end times 2^20
+/// bit for bit, for both pairs.
+#[test]
+fn the_error_control_is_relative_to_the_solution() {
+    let scale = (1u64 << 20) as f64;
+    let run = |method: Method, c: f64| {
+        let opts = Options {
+            rtol: 1e-9,
+            atol: 1e-12 * c,
+            h_init: 1e-3,
+            ..Options::default()
+        };
+        let mut x = [c, 0.5 * c];
+        let mut t = 0.0;
+        let stats = match method {
+            Method::Dop853 => {
+                let mut ig = Dop853::new(2, opts);
+                ig.integrate_to(&mut Oscillator, &mut t, &mut x, 20.0)
+                    .unwrap();
+                ig.stats
+            }
+            _ => {
+                let mut ig = Dopri5::new(2, opts);
+                ig.integrate_to(&mut Oscillator, &mut t, &mut x, 20.0)
+                    .unwrap();
+                ig.stats
+            }
+        };
+        (stats, x)
+    };
+    for method in [Method::Dop853, Method::Dopri5] {
+        let (s1, x1) = run(method, 1.0);
+        let (s2, x2) = run(method, scale);
+        assert_eq!(
+            (s1.accepted, s1.rejected, s1.evaluations),
+            (s2.accepted, s2.rejected, s2.evaluations),
+            "{method:?}"
+        );
+        // The tolerance binds (20 s is about 3 periods).
+        assert!(s1.accepted > 30, "{method:?}: {s1:?}");
+        assert_eq!(x2, [x1[0] * scale, x1[1] * scale], "{method:?}");
+    }
+}
+
 /// A non-autonomous problem (the nodes c_i matter): y' = y cos t, y = exp(sin t).
 #[test]
 fn non_autonomous_problem_with_fixed_steps() {
