@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Steering"
-  guid="{a596a756-974e-2cd3-c024-d386585db9b5}"
+  guid="{de4eda40-9c13-4bfb-7d36-89c01b2be7c4}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -537,7 +537,7 @@
     <ScalarVariable
       name="t_mismatch"
       valueReference="45"
-      description="How long the contradiction must last to make the phases uncertain"
+      description="How long the contradiction must last to heat both wheels closed (knocked to an unknown branch)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -1272,6 +1272,16 @@
       variability="fixed"
       initial="exact">
       <Enumeration declaredType="InvalidInputs" start="1"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable
+      name="t_wrong_way"
+      valueReference="119"
+      description="How long a turn the other way than estimated, faster than omega_mismatch, must last"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="s" min="0.0" start="0.5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

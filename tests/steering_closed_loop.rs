@@ -16,6 +16,10 @@ struct Plant {
     robot: Robot,
     heater: Heater,
     current: [f64; 2],
+    /// A soil force's knock, as the `simulate` loop applies it: at the first sample at or
+    /// after this time [s], both wheels are put at rest on their smallest stable equilibrium
+    /// at their temperature (the branch below the closed one, docs/STEERING.md §2).
+    knock: Option<f64>,
 }
 
 impl Plant {
@@ -33,6 +37,7 @@ impl Plant {
             robot,
             heater: Heater::new(hp).unwrap(),
             current: [0.0; 2],
+            knock: None,
         }
     }
 
@@ -149,6 +154,22 @@ fn simulate(plant: &mut Plant, sp: SteeringParams, t_end: f64) -> Run {
     let n = (t_end / sp.t_s).round() as u64;
     for k in 0..n {
         let t0 = k as f64 * sp.t_s;
+        if plant.knock.is_some_and(|t| t0 >= t) {
+            plant.knock = None;
+            for (r, rd, t) in [
+                (idx::R_A, idx::R_A_DOT, y[NX]),
+                (idx::R_B, idx::R_B_DOT, y[NX + 1]),
+            ] {
+                let deep = plant.robot.symmetric_equilibria(t);
+                let smallest = deep
+                    .iter()
+                    .rev()
+                    .find(|e| e.1)
+                    .expect("a stable equilibrium");
+                y[r] = smallest.0;
+                y[rd] = 0.0;
+            }
+        }
         let (g, _) = plant.pose(&y);
         let out = ctrl
             .sample(&SteeringInputs {
@@ -346,6 +367,53 @@ fn square_lap_reaches_every_waypoint() {
     let sp = SteeringParams::default();
     let run = check_path("square 16 m", sp, 45.0);
     eprintln!("  lap time {:.2} s", run.done_at.unwrap());
+}
+
+/// Both wheels knocked from the open branch at t_ready to the branch below the closed one
+/// (as a soil patch did in `tests/terrain_system.rs`'s lap at some steps), on the first,
+/// second or third side of the square. Straight driving cannot show it; the next turn goes
+/// the wrong way, the yaw check takes both wheels as knocked within t_wrong_way, and they
+/// are heated closed (cooling alone would leave a wheel on that branch, which persists down
+/// to ambient). A knock costs at most one waypoint: the lap finishes, every other waypoint
+/// within r_pass. Measured (and without the knocked phase and t_wrong_way: 2 of 4 waypoints
+/// and 2 skipped for the knocks on the first side and at 12 s).
+#[test]
+fn a_knock_below_the_closed_branch_costs_at_most_one_waypoint() {
+    let sp = SteeringParams::default();
+    for tk in [4.0, 6.0, 12.0, 14.0, 22.0, 26.0] {
+        let mut plant = Plant::new();
+        plant.knock = Some(tk);
+        let run = simulate(&mut plant, sp, 90.0);
+        let within = run.min_dist.iter().filter(|d| **d <= sp.r_pass).count();
+        eprintln!(
+            "knock at {tk} s: {within} of 4 waypoints within r_pass, {} skipped, done at {:?} s, \
+             closest {:.2?} m",
+            run.last.n_unreachable, run.done_at, run.min_dist
+        );
+        // The knock happened: some wheel was below the closed branch's saddle (0.10 m).
+        assert!(
+            run.trace.iter().any(|r| r[8].min(r[9]) < 0.1),
+            "knock at {tk} s: no wheel below the closed branch"
+        );
+        assert!(run.done_at.is_some(), "knock at {tk} s: not finished");
+        assert!(
+            run.last.n_unreachable <= 1,
+            "knock at {tk} s: {} skipped",
+            run.last.n_unreachable
+        );
+        assert!(
+            within >= 3,
+            "knock at {tk} s: {within} of 4 waypoints within r_pass"
+        );
+        // Afterwards both wheels reopened: the last open stretch has both on the open branch.
+        assert!(
+            run.trace
+                .iter()
+                .any(|r| r[0] > tk + 10.0 && r[8].min(r[9]) > 0.13),
+            "knock at {tk} s: the wheels never reopened"
+        );
+        assert!(run.t_max_seen < sp.t_max && run.i_max_seen <= sp.i_max);
+    }
 }
 
 fn slalom() -> Vec<(f64, f64)> {

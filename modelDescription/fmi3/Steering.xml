@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Steering"
-  instantiationToken="{64d7b8f7-de2e-7123-cfce-b0f833accd30}"
+  instantiationToken="{7d06c1be-e093-9a45-ed75-210f7efbe69a}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -93,7 +93,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="119"
+      valueReference="120"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"
@@ -530,7 +530,7 @@
     <Float64
       name="t_mismatch"
       valueReference="45"
-      description="How long the contradiction must last to make the phases uncertain"
+      description="How long the contradiction must last to heat both wheels closed (knocked to an unknown branch)"
       causality="parameter"
       variability="fixed"
       initial="exact"
@@ -648,6 +648,16 @@
       initial="exact"
       declaredType="InvalidInputs"
       start="1"/>
+    <Float64
+      name="t_wrong_way"
+      valueReference="119"
+      description="How long a turn the other way than estimated, faster than omega_mismatch, must last"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="s"
+      min="0.0"
+      start="0.5"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5"/>

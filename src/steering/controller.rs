@@ -31,9 +31,14 @@ pub enum Phase {
     Open,
     /// Confirmed closed: heated above t_close + t_confirm, and not cooled near t_open since.
     Closed,
-    /// Within t_confirm of the threshold it may have crossed (or the yaw rate contradicts
-    /// the estimate): resolved only by heating it closed or cooling it open for sure.
+    /// Within t_confirm of the threshold it may have crossed: resolved by heating it closed
+    /// or cooling it open for sure.
     Uncertain,
+    /// The yaw rate contradicted the estimate: a soil force may have snapped the wheel to any
+    /// branch, including the one below the closed branch, which persists down to ambient
+    /// (cooling does not reopen it). Resolved only by heating it closed for sure
+    /// (t_close + t_confirm lies above the end of that branch, docs/STEERING.md §2).
+    Knocked,
 }
 
 /// Inputs sampled every T_s.
@@ -236,6 +241,8 @@ impl Steering {
         for (phase, &t) in s.phase.iter_mut().zip(&temp) {
             *phase = if t >= p.t_close + p.t_confirm {
                 Phase::Closed
+            } else if *phase == Phase::Knocked {
+                Phase::Knocked
             } else if t <= p.t_open - p.t_confirm {
                 Phase::Open
             } else {
@@ -251,27 +258,43 @@ impl Steering {
         // omega_mismatch. A sustained turn, or a turn too slow or the wrong way, says a wheel
         // is not what its temperature suggests: a soil force can snap a wheel to another
         // branch mechanically (docs/STEERING.md §2).
-        let definite = s.phase.iter().all(|&ph| ph != Phase::Uncertain);
+        let definite = s
+            .phase
+            .iter()
+            .all(|&ph| matches!(ph, Phase::Open | Phase::Closed));
         let straight_estimate = definite && s.phase[0] == s.phase[1];
-        let contradicted = if !definite {
-            false
+        // A turn the other way than estimated, faster than omega_mismatch, is the strongest
+        // contradiction: it needs only t_wrong_way (the timer runs t_mismatch / t_wrong_way
+        // times as fast).
+        let rate = if !definite {
+            0.0
         } else if straight_estimate {
-            s.yaw_rate.abs() > p.omega_mismatch
+            if s.yaw_rate.abs() > p.omega_mismatch {
+                1.0
+            } else {
+                0.0
+            }
         } else {
             let left = if s.phase[0] == Phase::Closed {
                 1.0
             } else {
                 -1.0
             };
-            left * s.yaw_rate < p.omega_mismatch
+            if left * s.yaw_rate < -p.omega_mismatch {
+                p.t_mismatch / p.t_wrong_way
+            } else if left * s.yaw_rate < p.omega_mismatch {
+                1.0
+            } else {
+                0.0
+            }
         };
-        if contradicted {
-            s.mismatch_time += p.t_s;
+        if rate > 0.0 {
+            s.mismatch_time += rate * p.t_s;
         } else {
             s.mismatch_time = 0.0;
         }
         if s.mismatch_time >= p.t_mismatch {
-            s.phase = [Phase::Uncertain; 2];
+            s.phase = [Phase::Knocked; 2];
             s.mismatch_time = 0.0;
         }
 
@@ -378,7 +401,7 @@ impl Steering {
         // Desired phases. Straight keeps equal definite phases; otherwise (a turn just ended,
         // or a phase is uncertain) it closes both: heating is fast, cooling is not
         // (docs/STEERING.md §2).
-        use Phase::{Closed, Open, Uncertain};
+        use Phase::{Closed, Knocked, Open, Uncertain};
         let desired = match s.mode {
             Mode::Left => [Closed, Open],
             Mode::Right => [Open, Closed],
@@ -396,10 +419,13 @@ impl Steering {
         let mut heat = [Heat::off(), Heat::off()];
         if !matches!(s.mode, Mode::Fault | Mode::Done) {
             for i in 0..2 {
-                let closing = desired[i] == Closed && s.phase[i] != Closed;
+                // A knocked wheel is closed first whatever is wanted: from there it reopens
+                // by cooling, as a closed wheel does.
+                let closing =
+                    s.phase[i] == Knocked || (desired[i] == Closed && s.phase[i] != Closed);
                 let set = match (desired[i], s.phase[i]) {
                     (Closed, Closed) => Some(p.t_hold + trims[i].max(0.0)),
-                    (Closed, _) => Some(p.t_heat),
+                    (Closed, _) | (_, Knocked) => Some(p.t_heat),
                     // Releasing: the cooler wheel tracks the hotter one down so that both
                     // reopen at the same instant (no yaw kick).
                     // The wanted difference T_A - T_B carries the trim while the wheels are
@@ -414,7 +440,7 @@ impl Steering {
                     // Otherwise let it cool until it has surely reopened.
                     (Open, Closed | Uncertain) => None,
                     (Open, Open) => Some(p.t_ready + trims[i]),
-                    (Uncertain, _) => None,
+                    (Uncertain | Knocked, _) => None,
                 };
                 heat[i] = match set {
                     Some(set) => temperature_loop(&p, &mut s.integral[i], set, temp[i]),
@@ -558,23 +584,58 @@ mod tests {
 
     #[test]
     fn the_yaw_rate_confirms_or_contradicts_the_phase_estimate() {
-        use Phase::{Closed, Open, Uncertain};
+        use Phase::{Closed, Knocked, Open};
         // A heated closed (350 K), B warm but open by its history (325 K, inside the
         // hysteresis band): a left turn.
         let turn = [350.0, 325.0];
         assert_eq!(phases_after(turn, 0.8, 4.0), [Closed, Open]);
         // The same estimate without the turn, or with a right turn: a wheel was snapped by
-        // something other than its temperature. Both estimates are dropped; A is closed
-        // again at once by its temperature, B stays uncertain.
-        assert_eq!(phases_after(turn, 0.0, 4.0), [Closed, Uncertain]);
-        assert_eq!(phases_after(turn, -0.8, 4.0), [Closed, Uncertain]);
-        // Not before t_mismatch (1.5 s) of it.
+        // something other than its temperature. Both are taken as knocked to an unknown
+        // branch; A is closed again at once by its temperature, B stays knocked (cooling
+        // does not resolve it: the branch below the closed one persists down to ambient).
+        assert_eq!(phases_after(turn, 0.0, 4.0), [Closed, Knocked]);
+        assert_eq!(phases_after(turn, -0.8, 4.0), [Closed, Knocked]);
+        assert_eq!(phases_after([350.0, 290.0], -0.8, 4.0), [Closed, Knocked]);
+        // Not before t_mismatch (1.5 s) of a turn too slow; a turn the wrong way needs only
+        // t_wrong_way (0.5 s).
         assert_eq!(phases_after(turn, 0.0, 1.0), [Closed, Open]);
+        assert_eq!(phases_after(turn, -0.8, 0.3), [Closed, Open]);
+        assert_eq!(phases_after(turn, -0.8, 1.0), [Closed, Knocked]);
+        assert_eq!(phases_after(turn, 0.2, 1.0), [Closed, Open]);
         // Mirrored: B closed and A open turns right.
         assert_eq!(phases_after([325.0, 350.0], -0.8, 4.0), [Open, Closed]);
-        assert_eq!(phases_after([325.0, 350.0], 0.8, 4.0), [Uncertain, Closed]);
-        // Both open inside the band: straight agrees, a sustained turn contradicts it.
+        assert_eq!(phases_after([325.0, 350.0], 0.8, 4.0), [Knocked, Closed]);
+        assert_eq!(phases_after([325.0, 350.0], 0.8, 1.0), [Knocked, Closed]);
+        // Both open inside the band: straight agrees, a sustained turn contradicts it (at
+        // the slow rate: a straight estimate has no wrong way).
         assert_eq!(phases_after([325.0; 2], 0.0, 4.0), [Open; 2]);
-        assert_eq!(phases_after([325.0; 2], 0.8, 4.0), [Uncertain; 2]);
+        assert_eq!(phases_after([325.0; 2], 0.8, 1.0), [Open; 2]);
+        assert_eq!(phases_after([325.0; 2], 0.8, 4.0), [Knocked; 2]);
+    }
+
+    /// A knocked wheel is heated closed whatever the mode wants, and only its temperature
+    /// past t_close + t_confirm ends the estimate (cooling does not).
+    #[test]
+    fn a_knocked_wheel_is_heated_closed() {
+        let p = SteeringParams::default();
+        let mut c = Steering::new(p).unwrap();
+        let u = |t_a: Real, t_b: Real| SteeringInputs {
+            x_g: 0.0,
+            y_g: 0.0,
+            phi: 0.0,
+            t_a,
+            t_b,
+        };
+        c.sample(&u(288.0, 288.0)).unwrap();
+        let mut st = *c.state();
+        st.phase = [Phase::Knocked, Phase::Open];
+        c.set_state(st);
+        let o = c.sample(&u(290.0, 290.0)).unwrap();
+        assert_eq!((o.phase_a, o.phase_b), (Phase::Knocked, Phase::Open));
+        assert!(o.i_a > 0.0, "a knocked wheel is heated: {o:?}");
+        let o = c.sample(&u(p.t_close + p.t_confirm - 0.1, 290.0)).unwrap();
+        assert_eq!(o.phase_a, Phase::Knocked);
+        let o = c.sample(&u(p.t_close + p.t_confirm, 290.0)).unwrap();
+        assert_eq!(o.phase_a, Phase::Closed);
     }
 }

@@ -101,8 +101,13 @@ pub struct SteeringParams {
     /// estimate (one wheel closed, the other open) by a yaw rate below omega_mismatch the
     /// way it should turn [rad/s] ... Default 0.4 (half the turning rate).
     pub omega_mismatch: Real,
-    /// ... lasting t_mismatch [s]; both phases then become uncertain. Default 1.5.
+    /// ... lasting t_mismatch [s]; both wheels are then taken as knocked to an unknown
+    /// branch and heated closed. Default 1.5.
     pub t_mismatch: Real,
+    /// A turn estimate contradicted by a turn the other way, faster than omega_mismatch,
+    /// needs only t_wrong_way [s] (a wheel below the closed branch turns the robot the wrong
+    /// way at once, docs/STEERING.md §2). Default 0.5.
+    pub t_wrong_way: Real,
     /// Time constant of the yaw-rate filter [s]. Default 0.1.
     pub t_filter: Real,
     /// Proportional gain of the temperature loops, on I^2 [A^2/K]. Default 20.
@@ -164,6 +169,7 @@ impl Default for SteeringParams {
             t_amb: 288.0,
             omega_mismatch: 0.4,
             t_mismatch: 1.5,
+            t_wrong_way: 0.5,
             t_filter: 0.1,
             k_p: 20.0,
             k_i: 4.0,
@@ -281,6 +287,7 @@ impl SteeringParams {
         }
         positive("omega_mismatch", self.omega_mismatch)?;
         positive("t_mismatch", self.t_mismatch)?;
+        positive("t_wrong_way", self.t_wrong_way)?;
         non_negative("t_filter", self.t_filter)?;
         non_negative("k_p", self.k_p)?;
         non_negative("k_i", self.k_i)?;

@@ -71,6 +71,7 @@ fn phase_to(p: Phase) -> f64 {
         Phase::Open => 0.0,
         Phase::Closed => 1.0,
         Phase::Uncertain => 2.0,
+        Phase::Knocked => 3.0,
     }
 }
 
@@ -78,6 +79,7 @@ fn phase_from(v: f64) -> Phase {
     match v as i32 {
         1 => Phase::Closed,
         2 => Phase::Uncertain,
+        3 => Phase::Knocked,
         _ => Phase::Open,
     }
 }

@@ -255,7 +255,7 @@ pub static VARIABLES: &[V] = with_waypoints!([
     param!(
         "t_mismatch",
         "s",
-        "How long the contradiction must last to make the phases uncertain",
+        "How long the contradiction must last to heat both wheels closed (knocked to an unknown branch)",
         t_mismatch
     ),
 
@@ -293,5 +293,13 @@ pub static VARIABLES: &[V] = with_waypoints!([
     22 => "23", 23 => "24", 24 => "25", 25 => "26", 26 => "27", 27 => "28", 28 => "29",
     29 => "30", 30 => "31", 31 => "32";
     // Appended after the waypoints, so earlier value references stay.
-    [crate::table_invalid_inputs!(FmuParams, invalid_inputs)]
+    [
+        crate::table_invalid_inputs!(FmuParams, invalid_inputs),
+        param!(
+            "t_wrong_way",
+            "s",
+            "How long a turn the other way than estimated, faster than omega_mismatch, must last",
+            t_wrong_way
+        ),
+    ]
 );
