@@ -602,6 +602,9 @@ mod tests {
         assert_eq!(phases_after(turn, -0.8, 0.3), [Closed, Open]);
         assert_eq!(phases_after(turn, -0.8, 1.0), [Closed, Knocked]);
         assert_eq!(phases_after(turn, 0.2, 1.0), [Closed, Open]);
+        // A wrong-way turn slower than omega_mismatch counts only at the slow rate.
+        assert_eq!(phases_after(turn, -0.2, 1.0), [Closed, Open]);
+        assert_eq!(phases_after(turn, -0.2, 4.0), [Closed, Knocked]);
         // Mirrored: B closed and A open turns right.
         assert_eq!(phases_after([325.0, 350.0], -0.8, 4.0), [Open, Closed]);
         assert_eq!(phases_after([325.0, 350.0], 0.8, 4.0), [Knocked, Closed]);

@@ -341,3 +341,40 @@ impl FmuModel for SteeringFmu {
 pub fn model_description_xml() -> Result<String, ModelError> {
     crate::fmi2::xml::model_description_xml::<SteeringFmu>()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The controller's memory survives the FMU's discrete states (fmi2GetFMUstate and
+    /// fmi2SetFMUstate go through them) with every phase estimate and mode.
+    #[test]
+    fn the_controller_memory_round_trips_through_the_discrete_states() {
+        let phases = [Phase::Open, Phase::Closed, Phase::Uncertain, Phase::Knocked];
+        let modes = [
+            Mode::Straight,
+            Mode::Left,
+            Mode::Right,
+            Mode::Release,
+            Mode::Fault,
+            Mode::Done,
+        ];
+        for (k, &a) in phases.iter().enumerate() {
+            for &b in &phases {
+                let s = SteeringState {
+                    samples: 17,
+                    waypoint: 2,
+                    mode: modes[k % modes.len()],
+                    phase: [a, b],
+                    mismatch_time: 0.35,
+                    best_distance: f64::INFINITY,
+                    n_unreachable: 1,
+                    ..SteeringState::default()
+                };
+                let mut v = [0.0; 28];
+                encode(&s, &mut v);
+                assert_eq!(decode(&v), s, "{a:?} {b:?}");
+            }
+        }
+    }
+}
