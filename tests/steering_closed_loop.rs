@@ -160,8 +160,8 @@ fn simulate(plant: &mut Plant, sp: SteeringParams, t_end: f64) -> Run {
                 (idx::R_A, idx::R_A_DOT, y[NX]),
                 (idx::R_B, idx::R_B_DOT, y[NX + 1]),
             ] {
-                let deep = plant.robot.symmetric_equilibria(t);
-                let smallest = deep
+                let equilibria = plant.robot.symmetric_equilibria(t);
+                let smallest = equilibria
                     .iter()
                     .rev()
                     .find(|e| e.1)
@@ -405,7 +405,8 @@ fn a_knock_below_the_closed_branch_costs_at_most_one_waypoint() {
             within >= 3,
             "knock at {tk} s: {within} of 4 waypoints within r_pass"
         );
-        // Afterwards both wheels reopened: the last open stretch has both on the open branch.
+        // Afterwards both wheels reopened: some sample 10 s or more after the knock has both
+        // on the open branch.
         assert!(
             run.trace
                 .iter()
