@@ -1,9 +1,12 @@
 //! Whole-run timings of the model's hot paths, as ratios in one run (no timed tests).
 //! `cargo run --release --example bench`
+//! (The same runs as the FMU's on the model alone, the lower bounds of every FMU path:
+//! `examples/alone.rs`.)
 use num_dual::Dual64;
 use origami_robot::fmi2::types::*;
 use std::hint::black_box;
 use std::time::Instant;
+
 origami_robot::fmi2_functions!(origami_robot::robot_fmu::RobotFmu);
 use origami_robot::integrate::{dopri5, Tolerances};
 use origami_robot::model::{idx, DriveMode, Inputs, Lagrange8, Robot, RobotParams, NX};
@@ -45,15 +48,7 @@ fn main() {
         for j in 0..NX {
             let xd: [Dual64; NX] =
                 std::array::from_fn(|i| Dual64::new(x[i], if i == j { 1.0 } else { 0.0 }));
-            let ud = Inputs {
-                t_a: Dual64::from(u.t_a),
-                t_b: Dual64::from(u.t_b),
-                tau_a: Dual64::from(u.tau_a),
-                tau_b: Dual64::from(u.tau_b),
-                f_a: Dual64::from(u.f_a),
-                f_b: Dual64::from(u.f_b),
-                v_ref: Dual64::from(u.v_ref),
-            };
+            let ud = u.map(Dual64::from);
             let mut dd = [Dual64::from(0.0); NX];
             black_box(robot.derivatives_unchecked(&xd, &ud, &mut dd));
         }
@@ -162,7 +157,8 @@ unsafe fn instantiate(kind: fmi2Type) -> fmi2Component {
 }
 
 /// fmi2DoStep of 1 ms in the Fig. 11 conditions (speed-driven at 2 m/s, wheel A heated to
-/// 360 K, default tolerance 1e-6), over 2 s of simulated time: seconds per step.
+/// 360 K, default tolerance 1e-6, lift-off ignored), over 2 s of simulated time: seconds per
+/// step.
 fn do_step_1ms() -> f64 {
     let vr = |n: &str| origami_robot::robot_fmu::vr_of(n).unwrap();
     unsafe {
@@ -170,6 +166,8 @@ fn do_step_1ms() -> f64 {
         assert!(!c.is_null());
         fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
         fmi2SetInteger(c, &vr("drive_mode"), 1, &2);
+        // Heated, wheel A lifts off the floor (fmi2Warning, once); the timing is of the steps.
+        fmi2SetInteger(c, &vr("lift_off"), 1, &1);
         fmi2SetReal(c, &vr("v"), 1, &2.0);
         fmi2EnterInitializationMode(c);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);

@@ -150,3 +150,90 @@ fn a_scenario_names_its_integrator() {
     sc.method = None;
     assert_eq!(sc.integrator(), Method::Dopri5);
 }
+
+/// The FMU and the master add nothing to the numbers: 0.3 s of Fig. 25 at rtol 1e-10 through
+/// the packed FMU's Model Exchange interface (the forcing built in, the master's DOP853 with
+/// its dense output) takes the very steps of the same DOP853 on the Rust model itself, with
+/// the forcing in its inputs, and gives the same states at every output point, bit for bit.
+/// (`examples/alone.rs`, the lower bound of every FMU path in the README, relies on it.)
+#[test]
+fn the_fmu_path_is_the_model_bit_for_bit() {
+    use origami_robot::integrate::{EvalError, System};
+    use origami_robot::model::{idx, DriveMode, Inputs, Robot, RobotParams, NX};
+    use origami_robot::terrain::SoilForcing;
+    let mut sc = Scenario::load(Path::new("scenarios/fig25.toml")).unwrap();
+    sc.set_parameter("lift_off", 1.0);
+    let (rtol, n_out) = (1e-10, 150);
+    let options = Options {
+        rtol,
+        atol: rtol * 1e-2,
+        h_init: 1e-5,
+        h_max: 2e-3,
+        method: Some(Method::Dop853),
+        ..Options::default()
+    };
+    let mut sys = scenario_system(fmu(), &sc, Interface::ModelExchange).unwrap();
+    initialize(&mut sys, 0.0, sc.stop_time, None).unwrap();
+    let mut sim = MeSim::new(sys, 0.0, sc.stop_time, options).unwrap();
+    let mut through_fmu = Vec::new();
+    for k in 1..=n_out {
+        sim.advance_to(k as f64 * sc.output_interval).unwrap();
+        through_fmu.extend_from_slice(&sim.x);
+    }
+
+    struct Model {
+        robot: Robot,
+        forcing: SoilForcing,
+        u: Inputs<f64>,
+    }
+    impl System for Model {
+        fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), EvalError> {
+            // The forcing in the inputs F_A, F_B, as the FMU adds it to them.
+            [self.u.f_a, self.u.f_b] = self.forcing.forces(t);
+            let (x, dx) = (x.try_into().unwrap(), dx.try_into().unwrap());
+            self.robot.derivatives(x, &self.u, dx).unwrap();
+            Ok(())
+        }
+    }
+    // Fig. 25's parameters (fig25.toml): speed-driven, xi = 1 (the default), 288 K.
+    let mut model = Model {
+        robot: Robot::new(RobotParams {
+            drive_mode: DriveMode::Speed,
+            ..RobotParams::default()
+        })
+        .unwrap(),
+        forcing: sc.forcing.unwrap().soil(),
+        u: Inputs {
+            v_ref: 2.0,
+            ..Inputs::default()
+        },
+    };
+    let mut x = model.robot.default_state().unwrap();
+    x[idx::V] = 2.0;
+    let mut ig = Integrator::dop853(NX, options);
+    let (mut t, mut k) = (0.0, 1);
+    let mut alone = Vec::new();
+    let mut out = [0.0; NX];
+    while k <= n_out {
+        ig.step(&mut model, &mut t, &mut x, sc.stop_time).unwrap();
+        if k as f64 * sc.output_interval <= t {
+            ig.prepare_dense(&mut model).unwrap();
+        }
+        while k <= n_out && k as f64 * sc.output_interval <= t {
+            ig.dense(k as f64 * sc.output_interval, &mut out);
+            alone.extend_from_slice(&out);
+            k += 1;
+        }
+    }
+    let (a, b) = (sim.stats(), ig.stats());
+    println!("through the FMU {a:?}, the model alone {b:?}");
+    assert_eq!((a.accepted, a.rejected), (b.accepted, b.rejected));
+    assert!(a.accepted > 300, "{a:?}");
+    assert_eq!(through_fmu.len(), alone.len());
+    let differ = through_fmu
+        .iter()
+        .zip(&alone)
+        .filter(|(p, q)| p.to_bits() != q.to_bits())
+        .count();
+    assert_eq!(differ, 0, "{differ} of {} values differ", alone.len());
+}

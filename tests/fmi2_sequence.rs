@@ -860,6 +860,37 @@ fn out_of_domain_state_is_a_discard() {
     assert!(f.last().message.contains("R_B"));
 }
 
+/// Finite states and inputs whose derivatives overflow (a speed of 1e200 m/s squares to
+/// infinity in the accelerations) give fmi2Discard naming the first derivative that is not
+/// finite, never fmi2OK with an infinity or a NaN.
+#[test]
+fn derivatives_that_overflow_are_a_discard_naming_the_first() {
+    let f = Fmu::new("overflow");
+    f.to_continuous();
+    let mut x = f.states();
+    x[idx::V] = 1e200;
+    assert_eq!(f.set_states(&x), fmi2OK);
+    // Which derivatives the model makes non-finite there (the FMU's default inputs).
+    let mut dx = [0.0; NX];
+    let _ = default_robot().derivatives_unchecked(&x, &Inputs::default(), &mut dx);
+    let first = dx.iter().position(|v| !v.is_finite());
+    let first = first.expect("a speed of 1e200 m/s overflows some derivative");
+    assert!(dx[..first].iter().all(|v| v.is_finite()));
+    let states = [
+        "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
+    ];
+    let name = format!("der({})", states[first]);
+    let (s, _) = f.derivatives();
+    assert_eq!(s, fmi2Discard);
+    let r = f.last();
+    assert_eq!(r.status, fmi2Discard);
+    assert!(
+        r.message.contains(&format!("{name} is not finite")),
+        "{r:?}"
+    );
+    assert_eq!(f.get_real(&name).0, fmi2Discard);
+}
+
 #[test]
 fn many_instantiate_free_cycles_do_not_leak() {
     fn rss_kb() -> usize {

@@ -326,15 +326,7 @@ fn heating_a_wheel_turns_towards_it() {
         let mut dx = [0.0; NX];
         plant.robot.derivatives(&x, &u, &mut dx).unwrap();
         let xd: [Dual64; NX] = std::array::from_fn(|i| Dual64::new(x[i], dx[i]));
-        let ud = Inputs {
-            t_a: Dual64::from(u.t_a),
-            t_b: Dual64::from(u.t_b),
-            tau_a: Dual64::from(u.tau_a),
-            tau_b: Dual64::from(u.tau_b),
-            f_a: Dual64::from(u.f_a),
-            f_b: Dual64::from(u.f_b),
-            v_ref: Dual64::from(u.v_ref),
-        };
+        let ud = u.map(Dual64::from);
         let mut dxd = [Dual64::from(0.0); NX];
         let d = plant.robot.derivatives_unchecked(&xd, &ud, &mut dxd);
         let o = plant.robot.outputs_with(&xd, &ud, &d);

@@ -13,7 +13,10 @@ fmpy cannot follow the forcing as an input: it sets inputs at output points and 
 CVode's root function (the FMU has event indicators), never in the right-hand side, so the
 forcing jumps at CVode's step ends and CVode stops with "mxstep steps taken" after about
 0.1 ms at rtol 1e-10 (README, "Using the FMU in fmpy"); --fmpy-input H tries that too.
-Prints wall times and the ratios.
+Prints wall times and the ratios. When the examples are built (`cargo build --release
+--examples`), it also times the lower bound of every FMU path: the same DOP853 run on the
+Rust model itself, no FMI and no master in between (`examples/alone.rs`; the same steps and
+the same end state as the ME master's run, bit for bit).
 
     .venv/bin/python tools/bench_fig25.py [--repeat 3]
 
@@ -33,6 +36,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 FMU = ROOT / "target" / "fmu" / "OrigamiRobot.fmu"
 RUNNER = ROOT / "target" / "release" / "origami-robot"
+ALONE = ROOT / "target" / "release" / "examples" / "alone"
 STOP, RTOL = 10.0, 1e-10
 
 
@@ -57,12 +61,23 @@ def scenario(folder: Path, built_in: bool = False) -> Path:
     return path
 
 
+def run_time(stdout: str) -> float:
+    """The "run time = ... s" line the runner and `alone fig25` print."""
+    line = next(l for l in stdout.splitlines() if "run time" in l)
+    return float(line.split("=")[1].split()[0])
+
+
 def runner(path: Path, folder: Path, *extra: str) -> float:
     """The run time the runner reports (the master's own clock, without writing files)."""
     p = subprocess.run([str(RUNNER), "run", str(path), "--no-build", "--out", str(folder), *extra],
                        capture_output=True, text=True, check=True, cwd=ROOT)
-    line = next(l for l in p.stdout.splitlines() if "run time" in l)
-    return float(line.split("=")[1].split()[0])
+    return run_time(p.stdout)
+
+
+def model_alone() -> float:
+    """The model alone under the runner's DOP853 (`examples/alone.rs`, `alone fig25`)."""
+    p = subprocess.run([str(ALONE), "fig25"], capture_output=True, text=True, check=True)
+    return run_time(p.stdout)
 
 
 def fmpy_cvode(h: float, built_in: bool) -> float:
@@ -104,6 +119,10 @@ def main() -> int:
             "runner CS, forcing built in": lambda: runner(sc_b, folder, "--cs"),
             "fmpy CVode, forcing built in": lambda: fmpy_cvode(args.fmpy_output, True),
         }
+        if ALONE.exists():
+            runs["model alone, DOP853, no FMI"] = model_alone
+        else:
+            print(f"{ALONE} is not built (cargo build --release --examples): no row for the model alone")
         times = {k: [] for k in runs}
         for _ in range(args.repeat):  # interleaved, best of each
             for k, f in runs.items():

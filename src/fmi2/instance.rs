@@ -407,7 +407,14 @@ impl<M: FmuModel> Instance<M> {
                 disc: &self.disc,
             };
             let derived = model.derivatives(&at, &mut self.cache.dx)?;
-            if let Some(i) = self.cache.dx.iter().position(|v| !v.is_finite()) {
+            // One branch-free pass; the index only on the way out.
+            if !self.cache.dx.iter().fold(true, |ok, v| ok & v.is_finite()) {
+                let i = self
+                    .cache
+                    .dx
+                    .iter()
+                    .position(|v| !v.is_finite())
+                    .unwrap_or(0);
                 let vr = M::info().derivative_vr(i);
                 return Err(Problem::discard(format!(
                     "{} is not finite ({}) at this state",

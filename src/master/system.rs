@@ -98,6 +98,8 @@ pub struct System<'a> {
     links: Vec<(Port, Port)>,
     driven: Vec<Driven>,
     sines: SineBank,
+    /// Some of `nodes` is a block.
+    has_blocks: bool,
 }
 
 impl<'a> System<'a> {
@@ -107,6 +109,7 @@ impl<'a> System<'a> {
             links: Vec::new(),
             driven: Vec::new(),
             sines: SineBank::default(),
+            has_blocks: false,
         }
     }
 
@@ -117,6 +120,7 @@ impl<'a> System<'a> {
 
     pub fn add_block(&mut self, name: &str, block: Box<dyn Block + 'a>) -> usize {
         let (nu, ny) = (block.inputs().len(), block.outputs().len());
+        self.has_blocks = true;
         self.nodes.push(Node::Block {
             name: name.into(),
             block,
@@ -334,10 +338,17 @@ impl<'a> System<'a> {
     }
 
     /// Set every signal-driven input at time t.
+    #[inline]
     pub fn apply_signals(&mut self, t: f64) -> Result<(), Failure> {
         if self.driven.iter().all(|d| d.constant && d.in_sync) {
             return Ok(());
         }
+        self.apply_changing_signals(t)
+    }
+
+    /// [`System::apply_signals`] when some signal may have changed.
+    #[inline(never)]
+    fn apply_changing_signals(&mut self, t: f64) -> Result<(), Failure> {
         let sines = self.sines.at(t);
         for d in &mut self.driven {
             for ((v, s), index) in d.values.iter_mut().zip(&d.signals).zip(&d.sine_index) {
@@ -437,7 +448,18 @@ impl<'a> System<'a> {
     }
 
     /// Copy every connection's value, in order, at time t.
+    #[inline]
     pub fn propagate(&mut self, t: f64) -> Result<(), Failure> {
+        if self.links.is_empty() && !self.has_blocks {
+            // One FMU alone (the common run): nothing to copy, no block to refresh.
+            return Ok(());
+        }
+        self.propagate_links(t)
+    }
+
+    /// [`System::propagate`] for a system with connections or blocks.
+    #[inline(never)]
+    fn propagate_links(&mut self, t: f64) -> Result<(), Failure> {
         for node in &mut self.nodes {
             if let Node::Block { dirty, .. } = node {
                 *dirty = true;
@@ -506,5 +528,37 @@ impl<'a> System<'a> {
 impl Default for System<'_> {
     fn default() -> Self {
         System::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A block whose output is the time.
+    struct Clock;
+
+    impl Block for Clock {
+        fn inputs(&self) -> &[&'static str] {
+            &[]
+        }
+        fn outputs(&self) -> &[&'static str] {
+            &["t"]
+        }
+        fn eval(&mut self, t: f64, _u: &[f64], y: &mut [f64]) {
+            y[0] = t;
+        }
+    }
+
+    /// A block is evaluated again at every new point, even in a system without
+    /// connections (the pass over the connections is skipped only when there is no block).
+    #[test]
+    fn a_block_without_connections_follows_the_time() {
+        let mut sys = System::new();
+        sys.add_block("clock", Box::new(Clock));
+        for t in [1.0, 2.0, 3.5] {
+            sys.propagate(t).unwrap();
+            assert_eq!(sys.value(t, "clock.t").unwrap(), t);
+        }
     }
 }

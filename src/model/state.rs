@@ -43,6 +43,21 @@ pub struct Inputs<S> {
     pub v_ref: S,
 }
 
+impl<S: Copy> Inputs<S> {
+    /// Every input through `f` (e.g. `Dual64::from`, to lift them to dual numbers).
+    pub fn map<T>(&self, f: impl Fn(S) -> T) -> Inputs<T> {
+        Inputs {
+            t_a: f(self.t_a),
+            t_b: f(self.t_b),
+            tau_a: f(self.tau_a),
+            tau_b: f(self.tau_b),
+            f_a: f(self.f_a),
+            f_b: f(self.f_b),
+            v_ref: f(self.v_ref),
+        }
+    }
+}
+
 impl Default for Inputs<Real> {
     fn default() -> Self {
         Inputs {

@@ -147,7 +147,20 @@ pub fn input_mut<S>(u: &mut Inputs<S>, i: usize) -> &mut S {
 }
 
 /// The inputs record from the FMI layer's input vector.
+#[inline]
 pub fn inputs_of(u: &[f64]) -> Inputs<Real> {
+    if let Some(&[t_a, t_b, tau_a, tau_b, f_a, f_b, v_ref]) = u.first_chunk::<NU>() {
+        // The order of `input_ref`.
+        return Inputs {
+            t_a,
+            t_b,
+            tau_a,
+            tau_b,
+            f_a,
+            f_b,
+            v_ref,
+        };
+    }
     let mut r = Inputs::default();
     for (i, v) in u.iter().enumerate().take(NU) {
         *input_mut(&mut r, i) = *v;
@@ -377,10 +390,13 @@ impl FmuModel for RobotFmu {
 
     #[inline]
     fn derivatives(&self, at: &At, dx: &mut [f64]) -> Result<Derived<Real>, ModelError> {
+        let u = self.inputs_at(at);
+        // The instance's vectors are NX long: the model reads and writes them in place.
+        if let (Some(x), Some(dx)) = (at.x.first_chunk::<NX>(), dx.first_chunk_mut::<NX>()) {
+            return self.robot.derivatives(x, &u, dx);
+        }
         let mut d = [0.0; NX];
-        let derived = self
-            .robot
-            .derivatives(&state_of(at.x), &self.inputs_at(at), &mut d)?;
+        let derived = self.robot.derivatives(&state_of(at.x), &u, &mut d)?;
         dx.copy_from_slice(&d);
         Ok(derived)
     }
