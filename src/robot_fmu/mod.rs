@@ -390,15 +390,11 @@ impl FmuModel for RobotFmu {
 
     #[inline]
     fn derivatives(&self, at: &At, dx: &mut [f64]) -> Result<Derived<Real>, ModelError> {
-        let u = self.inputs_at(at);
         // The instance's vectors are NX long: the model reads and writes them in place.
-        if let (Some(x), Some(dx)) = (at.x.first_chunk::<NX>(), dx.first_chunk_mut::<NX>()) {
-            return self.robot.derivatives(x, &u, dx);
-        }
-        let mut d = [0.0; NX];
-        let derived = self.robot.derivatives(&state_of(at.x), &u, &mut d)?;
-        dx.copy_from_slice(&d);
-        Ok(derived)
+        let (Some(x), Some(dx)) = (at.x.first_chunk::<NX>(), dx.first_chunk_mut::<NX>()) else {
+            panic!("the state and derivative vectors must hold NX = {NX} values");
+        };
+        self.robot.derivatives(x, &self.inputs_at(at), dx)
     }
 
     fn outputs(&self, at: &At, derived: &Derived<Real>) -> Outputs<Real> {
