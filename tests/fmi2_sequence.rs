@@ -875,7 +875,6 @@ fn derivatives_that_overflow_are_a_discard_naming_the_first() {
     let _ = default_robot().derivatives_unchecked(&x, &Inputs::default(), &mut dx);
     let first = dx.iter().position(|v| !v.is_finite());
     let first = first.expect("a speed of 1e200 m/s overflows some derivative");
-    assert!(dx[..first].iter().all(|v| v.is_finite()));
     let states = [
         "x", "y", "Phi", "R_A", "R_B", "v", "Phi_dot", "R_A_dot", "R_B_dot",
     ];
