@@ -15,7 +15,7 @@ use origami_robot::robot_fmu::{
     derivative_vr, input_ref, sample_points, state_vr, vr_of, VARIABLES,
 };
 
-use common::alloc::allocations;
+use common::alloc::{allocations, live_bytes};
 use common::log::{callbacks, Log, Record};
 use fmi2Status::*;
 
@@ -892,11 +892,8 @@ fn derivatives_that_overflow_are_a_discard_naming_the_first() {
 
 #[test]
 fn many_instantiate_free_cycles_do_not_leak() {
-    fn rss_kb() -> usize {
-        let s = std::fs::read_to_string("/proc/self/statm").unwrap();
-        let pages: usize = s.split_whitespace().nth(1).unwrap().parse().unwrap();
-        pages * 4
-    }
+    // Bytes this thread holds, from the counting allocator: exact, and blind to what tests
+    // running in parallel allocate (the process's RSS is not).
     let guid = CString::new(GUID).unwrap();
     let cycle = |i: usize| unsafe {
         let name = CString::new(format!("cycle{i}")).unwrap();
@@ -920,17 +917,17 @@ fn many_instantiate_free_cycles_do_not_leak() {
         } // else: freed with the instance
         fmi2FreeInstance(c);
     };
-    for i in 0..300 {
-        cycle(i);
-    }
-    let before = rss_kb();
+    cycle(0);
+    let before = live_bytes();
     for i in 0..3000 {
         cycle(i);
     }
-    let after = rss_kb();
-    assert!(
-        after < before + 1024,
-        "RSS grew from {before} kB to {after} kB"
+    let after = live_bytes();
+    assert_eq!(
+        after,
+        before,
+        "3000 instantiate/free cycles kept {} bytes",
+        after - before
     );
 }
 
