@@ -9,7 +9,13 @@ use std::{env, fs, path::Path};
 mod guid;
 
 /// The FMUs of the project (model identifiers).
-const MODELS: &[&str] = &["OrigamiRobot", "SmaHeater", "Steering", "Terrain"];
+const MODELS: &[&str] = &[
+    "OrigamiRobot",
+    "SmaHeater",
+    "Steering",
+    "Terrain",
+    "CurrentProfile",
+];
 /// Compiled in when the committed XML is missing: no importer will ever send it.
 const NO_GUID: &str = "{00000000-0000-0000-0000-000000000000}";
 

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{f3643aea-9082-77ef-0d87-8c864c63c7ea}"
+  guid="{07c581e8-fbff-93b5-d7e2-4f67414b598c}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -112,7 +112,7 @@
     <SimpleType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
       <Enumeration>
         <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
-        <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+        <Item name="hold" value="2" description="The input keeps its previous value, reported in the log (at most 10 times in a row)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -132,7 +132,7 @@
       description="Temperature of the SMA springs of wheel A (left)"
       causality="input"
       variability="continuous">
-      <Real unit="K" displayUnit="degC" min="0.0" start="288.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="288.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable
@@ -141,7 +141,7 @@
       description="Temperature of the SMA springs of wheel B (right)"
       causality="input"
       variability="continuous">
-      <Real unit="K" displayUnit="degC" min="0.0" start="288.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="288.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable
@@ -150,7 +150,7 @@
       description="Motor torque on wheel A (used in torque drive mode)"
       causality="input"
       variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable
@@ -159,7 +159,7 @@
       description="Motor torque on wheel B (used in torque drive mode)"
       causality="input"
       variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable
@@ -168,7 +168,7 @@
       description="Soil force on the radius coordinate of wheel A (positive opens the wheel)"
       causality="input"
       variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable
@@ -177,7 +177,7 @@
       description="Soil force on the radius coordinate of wheel B (positive opens the wheel)"
       causality="input"
       variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable
@@ -186,7 +186,7 @@
       description="Forward-speed setpoint of the speed servo (used in speed drive mode)"
       causality="input"
       variability="continuous">
-      <Real unit="m/s" start="2.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable
@@ -706,7 +706,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="kg" min="0.0" start="0.1"/>
+      <Real unit="kg" min="2.2250738585072014e-308" start="0.1"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable
@@ -716,7 +716,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="kg" min="0.0" start="0.032"/>
+      <Real unit="kg" min="2.2250738585072014e-308" start="0.032"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable
@@ -746,7 +746,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.25"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.25"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable
@@ -796,7 +796,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="0.05"/>
+      <Real unit="s" min="0.001" start="0.05"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable
@@ -806,7 +806,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Pa/K" min="0.0" start="5000000.0"/>
+      <Real unit="Pa/K" min="2.2250738585072014e-308" start="5000000.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable
@@ -816,7 +816,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Pa" min="0.0" start="70000000000.0"/>
+      <Real unit="Pa" min="2.2250738585072014e-308" start="70000000000.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable
@@ -826,7 +826,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Pa" min="0.0" start="7000000000000.0"/>
+      <Real unit="Pa" min="2.2250738585072014e-308" start="7000000000000.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable
@@ -836,7 +836,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="291.4"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="291.4"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable
@@ -846,7 +846,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.001"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.001"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable
@@ -856,7 +856,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.0025"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.0025"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable
@@ -866,7 +866,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+      <Real unit="1" min="2.2250738585072014e-308" start="10.0"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable
@@ -886,7 +886,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" max="1.0" start="0.087655"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="1.0" start="0.087655"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable
@@ -896,7 +896,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Pa" min="0.0" start="30000000000.0"/>
+      <Real unit="Pa" min="2.2250738585072014e-308" start="30000000000.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable
@@ -906,7 +906,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.002"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.002"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable
@@ -916,7 +916,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.03"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.03"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable
@@ -926,7 +926,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="1" min="0.0" start="40.0"/>
+      <Real unit="1" min="2.2250738585072014e-308" start="40.0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable
@@ -936,7 +936,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" max="1.0" start="0.1"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="1.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable
@@ -946,7 +946,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.0625"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.0625"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable
@@ -956,7 +956,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.07"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.07"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable
@@ -976,7 +976,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.6981317007977318"/>
+      <Real unit="rad" min="2.2250738585072014e-308" max="1.5707963267948963" start="0.6981317007977318"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable
@@ -1082,7 +1082,7 @@
     <ScalarVariable
       name="invalid_inputs"
       valueReference="96"
-      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (reported in the log; the 11th hold of the same input in a row is an error)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -1168,6 +1168,26 @@
       initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable
+      name="max_steps"
+      valueReference="105"
+      description="Most internal steps (accepted, rejected or discarded trials of the embedded solver, and time events) one DoStep may take; a step that needs more stops with fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Integer start="100000"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable
+      name="inputs_held"
+      valueReference="106"
+      description="Input values held so far under invalid_inputs = hold (a value that could not be used, replaced by the input&apos;s previous one): a master can watch it for stale inputs"
+      causality="output"
+      variability="discrete"
+      initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1213,9 +1233,10 @@
       <Unknown index="92" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="93" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="94" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="104" dependencies="5" dependenciesKind="constant"/>
       <Unknown index="105" dependencies="6" dependenciesKind="constant"/>
+      <Unknown index="107" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="17" dependencies="10 13" dependenciesKind="dependent dependent"/>
@@ -1229,56 +1250,57 @@
       <Unknown index="25" dependencies="1 2 5 6 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
+      <Unknown index="17" dependencies="10 13" dependenciesKind="dependent dependent"/>
+      <Unknown index="18" dependencies="10 13" dependenciesKind="dependent dependent"/>
+      <Unknown index="19" dependencies="14" dependenciesKind="constant"/>
+      <Unknown index="20" dependencies="15" dependenciesKind="constant"/>
+      <Unknown index="21" dependencies="16" dependenciesKind="constant"/>
+      <Unknown index="22" dependencies="3 4 7 11 12 13 14 15 16 56 58 59 60 61 62 63 64 65 66 68 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="3 4 7 11 12 13 14 15 16 56 58 59 60 61 62 63 64 65 66 68 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="1 2 5 6 11 12 13 14 15 16 57 59 60 61 62 63 65 66 67 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="1 2 5 6 11 12 13 14 15 16 57 59 60 61 62 63 65 66 67 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="11 12 63" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="27" dependencies="11 12 13 14 63" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="11 12 13 14 63" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="11 12 13 14 15 16 59 60 61 62 63 64 65 66 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="1 2 11 12 59 60 63 67 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="1 2 11 12 13 14 15 16 59 60 61 62 63 64 65 66 67 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="1 11 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="2 12 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="11 78 79 80 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="12 78 79 80 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="11 12 59 60 63 67" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="3 7 11 12 13 14 15 16 56 58 59 60 61 62 63 64 65 66 68 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="4 7 11 12 13 14 15 16 56 58 59 60 61 62 63 64 65 66 68 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="8 10 11 12 63" dependenciesKind="constant dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="9 10 11 12 63" dependenciesKind="constant dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="8 10 11 12 63" dependenciesKind="constant dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="9 10 11 12 63" dependenciesKind="constant dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="8 10 11 12 63" dependenciesKind="constant dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="9 10 11 12 63" dependenciesKind="constant dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="11 12 63" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="46" dependencies="11 12 63" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="47" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="48" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="15" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="11 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="12 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="3 4 7 11 12 13 14 15 16 56 58 59 60 61 62 63 64 65 66 68 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="5 6 15 16 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="11 12 13 14 15 16 57 58 63" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="88" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="69 70 71 72" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="83" dependenciesKind="dependent"/>
+      <Unknown index="91" dependencies="83" dependenciesKind="dependent"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="5 98 99 100 102 103" dependenciesKind="constant dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="6 98 99 101 102 103" dependenciesKind="constant dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmaHeater"
-  guid="{55e40bcf-035a-cc92-976e-9aefa5f66bda}"
+  guid="{c531c1f4-4817-eff3-eb32-7c323ade97d7}"
   description="Thermal plant of the SMA springs of the origami-wheel robot: Joule heating, convection and the thermomechanical heat of the Falk springs"
   author="The origami_robot developers"
   version="0.1.0"
@@ -99,7 +99,7 @@
     <SimpleType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
       <Enumeration>
         <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
-        <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+        <Item name="hold" value="2" description="The input keeps its previous value, reported in the log (at most 10 times in a row)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -119,7 +119,7 @@
       description="Heater current of the SMA springs of wheel A (left)"
       causality="input"
       variability="continuous">
-      <Real unit="A" start="0.0"/>
+      <Real unit="A" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable
@@ -128,7 +128,7 @@
       description="Heater current of the SMA springs of wheel B (right)"
       causality="input"
       variability="continuous">
-      <Real unit="A" start="0.0"/>
+      <Real unit="A" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable
@@ -137,7 +137,7 @@
       description="Ambient air temperature"
       causality="input"
       variability="continuous">
-      <Real unit="K" displayUnit="degC" min="0.0" start="288.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="350.0" start="288.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable
@@ -146,7 +146,7 @@
       description="Forward speed of the robot (forced convection; 0 is still air)"
       causality="input"
       variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable
@@ -155,7 +155,7 @@
       description="Length of the SMA springs of wheel A (the robot&apos;s output L1_A)"
       causality="input"
       variability="continuous">
-      <Real unit="m" min="0.0" start="0.087655"/>
+      <Real unit="m" min="0.0" max="1.0" start="0.087655"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable
@@ -164,7 +164,7 @@
       description="Length of the SMA springs of wheel B (the robot&apos;s output L1_B)"
       causality="input"
       variability="continuous">
-      <Real unit="m" min="0.0" start="0.087655"/>
+      <Real unit="m" min="0.0" max="1.0" start="0.087655"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable
@@ -173,7 +173,7 @@
       description="Rate of the length of the SMA springs of wheel A (the robot&apos;s output L1_A_dot)"
       causality="input"
       variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable
@@ -182,7 +182,7 @@
       description="Rate of the length of the SMA springs of wheel B (the robot&apos;s output L1_B_dot)"
       causality="input"
       variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable
@@ -382,7 +382,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Ohm.m" min="0.0" start="8e-7"/>
+      <Real unit="Ohm.m" min="2.2250738585072014e-308" start="8e-7"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
@@ -392,7 +392,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Ohm.m" min="0.0" start="1e-6"/>
+      <Real unit="Ohm.m" min="2.2250738585072014e-308" start="1e-6"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable
@@ -402,7 +402,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="kg/m3" min="0.0" start="6450.0"/>
+      <Real unit="kg/m3" min="2.2250738585072014e-308" start="6450.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable
@@ -412,7 +412,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="J/(kg.K)" min="0.0" start="837.0"/>
+      <Real unit="J/(kg.K)" min="2.2250738585072014e-308" start="837.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable
@@ -422,7 +422,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="W/(m2.K)" min="0.0" start="27.3"/>
+      <Real unit="W/(m2.K)" min="2.2250738585072014e-308" start="27.3"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable
@@ -432,7 +432,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="W/(m.K)" min="0.0" start="0.0274"/>
+      <Real unit="W/(m.K)" min="2.2250738585072014e-308" start="0.0274"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable
@@ -442,7 +442,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m2/s" min="0.0" start="1.74e-5"/>
+      <Real unit="m2/s" min="2.2250738585072014e-308" start="1.74e-5"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable
@@ -452,7 +452,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="1" min="0.0" start="0.705"/>
+      <Real unit="1" min="2.2250738585072014e-308" start="0.705"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable
@@ -472,7 +472,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Pa/K" min="0.0" start="5000000.0"/>
+      <Real unit="Pa/K" min="2.2250738585072014e-308" start="5000000.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable
@@ -482,7 +482,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Pa" min="0.0" start="70000000000.0"/>
+      <Real unit="Pa" min="2.2250738585072014e-308" start="70000000000.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable
@@ -492,7 +492,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="Pa" min="0.0" start="7000000000000.0"/>
+      <Real unit="Pa" min="2.2250738585072014e-308" start="7000000000000.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable
@@ -502,7 +502,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="291.4"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="291.4"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable
@@ -512,7 +512,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.001"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.001"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable
@@ -522,7 +522,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="0.0025"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="0.0025"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable
@@ -532,7 +532,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+      <Real unit="1" min="2.2250738585072014e-308" start="10.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable
@@ -542,7 +542,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="1" min="0.0" start="8.0"/>
+      <Real unit="1" min="2.2250738585072014e-308" start="8.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable
@@ -552,7 +552,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" max="1.0" start="0.087655"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="1.0" start="0.087655"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable
@@ -588,11 +588,31 @@
     <ScalarVariable
       name="invalid_inputs"
       valueReference="48"
-      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (reported in the log; the 11th hold of the same input in a row is an error)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Enumeration declaredType="InvalidInputs" start="1"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable
+      name="max_steps"
+      valueReference="49"
+      description="Most internal steps (accepted, rejected or discarded trials of the embedded solver, and time events) one DoStep may take; a step that needs more stops with fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Integer start="100000"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable
+      name="inputs_held"
+      valueReference="50"
+      description="Input values held so far under invalid_inputs = hold (a value that could not be used, replaced by the input&apos;s previous one): a master can watch it for stale inputs"
+      causality="output"
+      variability="discrete"
+      initial="calculated">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -613,31 +633,33 @@
       <Unknown index="24" dependencies="9" dependenciesKind="dependent"/>
       <Unknown index="25" dependencies="10" dependenciesKind="dependent"/>
       <Unknown index="26" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="11" dependencies="1 3 4 5 7 9" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="12" dependencies="2 3 4 6 8 10" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
+      <Unknown index="11" dependencies="1 3 4 5 7 9 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="12" dependencies="2 3 4 6 8 10 27 29 30 31 32 33 34 35 36 37 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="1 2 9 10 27 28 29 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="14" dependencies="1 9 27 28 29 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="15" dependencies="2 10 27 29 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="3 4 9 32 33 34 35 36 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="3 4 10 32 33 34 35 36 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="5 7 9 37 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="6 8 10 37 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="5 7 9 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="6 8 10 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="9 27 28 29 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="10 27 29 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="9 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="10" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="4 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="30 31 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="42 43" dependenciesKind="dependent dependent"/>
+      <Unknown index="48" dependencies="37 38 39 40" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Steering"
-  guid="{de4eda40-9c13-4bfb-7d36-89c01b2be7c4}"
+  guid="{8b27c94d-27e8-f0f2-f67c-dc3d1f3c5457}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -75,7 +75,7 @@
     <SimpleType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
       <Enumeration>
         <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
-        <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+        <Item name="hold" value="2" description="The input keeps its previous value, reported in the log (at most 10 times in a row)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -122,7 +122,7 @@
       description="SMA temperature of wheel A (left)"
       causality="input"
       variability="continuous">
-      <Real unit="K" displayUnit="degC" min="0.0" start="288.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="288.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable
@@ -131,7 +131,7 @@
       description="SMA temperature of wheel B (right)"
       causality="input"
       variability="continuous">
-      <Real unit="K" displayUnit="degC" min="0.0" start="288.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="288.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable
@@ -261,7 +261,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="0.05"/>
+      <Real unit="s" min="0.001" max="1.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable
@@ -281,7 +281,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="1.0"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="1.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable
@@ -291,7 +291,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="m" min="0.0" start="2.0"/>
+      <Real unit="m" min="2.2250738585072014e-308" start="2.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable
@@ -331,7 +331,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="363.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="363.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable
@@ -341,7 +341,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="5.0"/>
+      <Real unit="K" displayUnit="degC" min="0.0" max="300.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable
@@ -351,7 +351,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="343.5"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="343.5"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable
@@ -361,7 +361,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="317.5"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="317.5"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
@@ -371,7 +371,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="3.0"/>
+      <Real unit="K" displayUnit="degC" min="0.0" max="300.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable
@@ -381,7 +381,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="349.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="349.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable
@@ -391,7 +391,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="322.5"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="322.5"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable
@@ -401,7 +401,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="325.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="500.0" start="325.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable
@@ -421,7 +421,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="12.0"/>
+      <Real unit="K" displayUnit="degC" min="0.0" max="300.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable
@@ -431,7 +431,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad" min="0.0" start="0.7"/>
+      <Real unit="rad" min="2.2250738585072014e-308" start="0.7"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable
@@ -491,7 +491,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="0.3"/>
+      <Real unit="K" displayUnit="degC" min="0.0" max="300.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable
@@ -501,7 +501,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K/s" min="0.0" start="25.0"/>
+      <Real unit="K/s" min="2.2250738585072014e-308" start="25.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable
@@ -511,7 +511,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="8.9"/>
+      <Real unit="s" min="2.2250738585072014e-308" start="8.9"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable
@@ -521,7 +521,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="K" displayUnit="degC" min="0.0" start="288.0"/>
+      <Real unit="K" displayUnit="degC" min="200.0" max="350.0" start="288.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable
@@ -531,7 +531,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.4"/>
+      <Real unit="rad/s" min="2.2250738585072014e-308" start="0.4"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable
@@ -541,7 +541,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="1.5"/>
+      <Real unit="s" min="2.2250738585072014e-308" start="1.5"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable
@@ -581,7 +581,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="12.0"/>
+      <Real unit="s" min="2.2250738585072014e-308" start="12.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable
@@ -611,7 +611,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="1.0"/>
+      <Real unit="s" min="2.2250738585072014e-308" start="1.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable
@@ -621,7 +621,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="8.0"/>
+      <Real unit="s" min="2.2250738585072014e-308" start="8.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable
@@ -1267,7 +1267,7 @@
     <ScalarVariable
       name="invalid_inputs"
       valueReference="118"
-      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (reported in the log; the 11th hold of the same input in a row is an error)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -1281,7 +1281,27 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="s" min="0.0" start="0.5"/>
+      <Real unit="s" min="2.2250738585072014e-308" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable
+      name="max_steps"
+      valueReference="120"
+      description="Most internal steps (accepted, rejected or discarded trials of the embedded solver, and time events) one DoStep may take; a step that needs more stops with fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Integer start="100000"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable
+      name="inputs_held"
+      valueReference="121"
+      description="Input values held so far under invalid_inputs = hold (a value that could not be used, replaced by the input&apos;s previous one): a master can watch it for stale inputs"
+      causality="output"
+      variability="discrete"
+      initial="calculated">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1298,20 +1318,22 @@
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
+      <Unknown index="122" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -16,6 +16,8 @@ pub mod model;
 pub mod packaging;
 pub mod platform;
 pub mod plot;
+pub mod profile;
+pub mod profile_fmu;
 pub mod robot_fmu;
 pub mod ssp;
 pub mod steering;

@@ -15,6 +15,7 @@ use crate::fmi2::guid::guid_attribute;
 use crate::fmu::{documentation_html, FmuModel};
 use crate::heater_fmu::HeaterFmu;
 use crate::platform::{self, Platform};
+use crate::profile_fmu::ProfileFmu;
 use crate::robot_fmu::RobotFmu;
 use crate::steering_fmu::SteeringFmu;
 use crate::terrain_fmu::TerrainFmu;
@@ -27,6 +28,7 @@ pub const FMUS: &[(&str, &str)] = &[
     ("fmu-sma-heater", "SmaHeater"),
     ("fmu-steering", "Steering"),
     ("fmu-terrain", "Terrain"),
+    ("fmu-current-profile", "CurrentProfile"),
 ];
 
 /// The FMI 3.0 FMUs: cargo package of the library and model identifier.
@@ -35,6 +37,7 @@ pub const FMUS3: &[(&str, &str)] = &[
     ("fmu3-sma-heater", "SmaHeater"),
     ("fmu3-steering", "Steering"),
     ("fmu3-terrain", "Terrain"),
+    ("fmu3-current-profile", "CurrentProfile"),
 ];
 
 /// The FMI version an FMU is packed for.
@@ -417,6 +420,7 @@ fn build_all(out_dir: &Path, platforms: &[&Platform], fmi: Fmi) -> Result<Vec<Pa
         build_fmu_for::<HeaterFmu>(out_dir, platforms, fmi)?,
         build_fmu_for::<SteeringFmu>(out_dir, platforms, fmi)?,
         build_fmu_for::<TerrainFmu>(out_dir, platforms, fmi)?,
+        build_fmu_for::<ProfileFmu>(out_dir, platforms, fmi)?,
     ])
 }
 

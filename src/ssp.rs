@@ -8,13 +8,14 @@
 //! name, causality, type and unit against it, and writes `<out>/<name>.ssp`:
 //!
 //! * `SystemStructure.ssd`: SSP 1.0 (`ssd`, `ssc`, `ssv`, `ssm` namespaces), one top-level
-//!   `ssd:System` with the components (`source="resources/<id>.fmu"`, `implementation=
+//!   `ssd:System` with the components (`source="resources/<component>/<id>.fmu"`, `implementation=
 //!   "CoSimulation"`), their connectors, the system connectors, the connections, the units the
 //!   connectors use, a `DefaultExperiment`, and the OMSimulator vendor annotation
 //!   (`ssc:Annotation type="org.openmodelica"` holding `oms:SimulationInformation` with a
 //!   `FixedStepMaster`, as OMSimulator writes it for a weakly coupled system; without it
 //!   OMSimulator does not import a plain SSD);
-//! * `resources/<id>.fmu`, each FMU once;
+//! * `resources/<component>/<id>.fmu`, the FMU configured with the component's values (or
+//!   `resources/<id>.fmu`, shared, for components the system sets nothing of);
 //! * `resources/<component>.ssv`: the parameter values of a component as an SSP 1.0 parameter
 //!   set, bound to it by an `ssd:ParameterBinding`;
 //! * `resources/<file>` for any extra file of the spec (e.g. the current profile of the open
@@ -33,18 +34,20 @@
 //!   value): fmpy converts the value with `int()` and OMSimulator sets Enumerations through
 //!   their integer; an `ssv:Enumeration` would need the item name and an `ssd:Enumerations`
 //!   table.
-//! * Neither fmpy nor fmucontainer applies the `.ssv` bindings; the tests build fmpy's
-//!   `parameter_set` and the container's start values from the archive's own `.ssv` files.
+//! * Neither fmpy nor fmucontainer applies the `.ssv` bindings; the configured copies make
+//!   that harmless (OMSimulator and the project's runner apply them: the same values).
 //! * fmpy's `simulate_ssp` starts every connector at 0.0 and reads no output before the first
 //!   step, so the robot would be given T_A = 0 K: no wiring avoids that. Every component of
 //!   the project's systems therefore has `invalid_inputs = hold` in its `.ssv`: the first step
 //!   runs on the inputs' start values (288 K, the heater's initial temperature), with a
 //!   logged warning, which is what a master that propagates the connections at
 //!   initialization (fmucontainer, the project's runner) gives.
-//! * The open loop's currents are system inputs; the profile travels in the archive as
-//!   `resources/currents.csv` and the masters feed it (fmpy: `input=` callables; the container:
-//!   fmpy's `input=` signal table). SSP 1.0 has no signal source of its own; a small source FMU
-//!   would make the archive self-contained (OMSimulator would otherwise see zero currents).
+//! * The open loop's currents come from a source FMU, `CurrentProfile.fmu` (SSP 1.0 has no
+//!   signal source of its own): the archive is self-contained and every master runs it.
+//! * A component the system sets values of is a configured copy of its FMU,
+//!   `resources/<component>/<id>.fmu` ([`configured_fmu`]): its model description and its
+//!   binary start from those values, so masters that ignore the `.ssv` bindings (fmpy's
+//!   `simulate_ssp`, fmucontainer) run the system as designed.
 //!
 //! The XML is written with plain string formatting; every attribute value is escaped.
 use std::collections::{BTreeMap, BTreeSet};
@@ -739,6 +742,106 @@ pub fn fmu_path(identifier: &str) -> String {
     format!("resources/{identifier}.fmu")
 }
 
+/// Path of a component's FMU inside the archive: its own configured copy
+/// (`resources/<component>/<id>.fmu`, see [`configured_fmu`]) when the system sets some of its
+/// values, else the FMU shared by every component made of it.
+pub fn component_fmu_path(c: &ResolvedComponent) -> String {
+    if c.parameters.is_empty() {
+        fmu_path(&c.fmu)
+    } else {
+        format!("resources/{}/{}.fmu", c.name, c.fmu)
+    }
+}
+
+/// The text of a value as a start attribute and as a line of the start file.
+fn value_text(v: &Value) -> String {
+    match v {
+        Value::Real(x, _) => real(*x),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+        Value::String(s) => s.clone(),
+    }
+}
+
+/// `xml` (a modelDescription.xml) with the `start` attribute of each named variable replaced.
+pub fn with_start_values(xml: &str, values: &[(String, String)]) -> Result<String, String> {
+    let doc = roxmltree::Document::parse(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+    let mut edits = Vec::new();
+    for (name, value) in values {
+        let sv = doc
+            .descendants()
+            .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))
+            .ok_or_else(|| format!("the model description has no variable {name}"))?;
+        let attr = sv
+            .children()
+            .filter(|n| n.is_element())
+            .find_map(|t| t.attributes().find(|a| a.name() == "start"))
+            .ok_or_else(|| format!("{name} has no start value to configure"))?;
+        edits.push((attr.range_value(), escape(value)));
+    }
+    edits.sort_by_key(|(r, _)| std::cmp::Reverse(r.start));
+    let mut out = xml.to_string();
+    for (range, text) in edits {
+        out.replace_range(range, &text);
+    }
+    Ok(out)
+}
+
+/// A configured copy of the FMU archive `bytes` for one component: its
+/// `modelDescription.xml` starts from `values` (name, value text), and so does its binary,
+/// which reads them from `resources/start_values.txt` (`crate::fmi2::start_file`). Masters
+/// that apply the archive's parameter bindings set the same values again; masters that do not
+/// (fmpy's `simulate_ssp`, fmucontainer) still run the system as designed.
+pub fn configured_fmu(bytes: &[u8], values: &[(String, String)]) -> Result<Vec<u8>, String> {
+    use crate::fmi2::start_file::{write, START_FILE};
+    let err = |e: &dyn std::fmt::Display| format!("configuring an FMU: {e}");
+    let mut zin = zip::ZipArchive::new(std::io::Cursor::new(bytes)).map_err(|e| err(&e))?;
+    let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let start_entry = format!("resources/{START_FILE}");
+    let mut has_resources = false;
+    for k in 0..zin.len() {
+        let mut f = zin.by_index(k).map_err(|e| err(&e))?;
+        let name = f.name().to_string();
+        if name == start_entry {
+            return Err(err(&format!("the FMU is configured already ({name})")));
+        }
+        has_resources |= name.starts_with("resources/");
+        let options = zip::write::SimpleFileOptions::default()
+            .compression_method(f.compression())
+            .unix_permissions(0o644);
+        if f.is_dir() {
+            out.add_directory(name.as_str(), options)
+                .map_err(|e| err(&e))?;
+            continue;
+        }
+        let mut data = Vec::new();
+        f.read_to_end(&mut data).map_err(|e| err(&e))?;
+        if name == "modelDescription.xml" {
+            let xml = String::from_utf8(data).map_err(|e| err(&e))?;
+            data = with_start_values(&xml, values)?.into_bytes();
+        }
+        out.start_file(name.as_str(), options)
+            .map_err(|e| err(&e))?;
+        out.write_all(&data).map_err(|e| err(&e))?;
+    }
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    if !has_resources {
+        out.add_directory("resources/", options)
+            .map_err(|e| err(&e))?;
+    }
+    let refs: Vec<(&str, &str)> = values
+        .iter()
+        .map(|(k, v)| (k.as_str(), v.as_str()))
+        .collect();
+    out.start_file(start_entry.as_str(), options)
+        .map_err(|e| err(&e))?;
+    out.write_all(write(&refs).as_bytes())
+        .map_err(|e| err(&e))?;
+    Ok(out.finish().map_err(|e| err(&e))?.into_inner())
+}
+
 /// `SystemStructure.ssd` of a resolved system.
 pub fn ssd_xml(sys: &ResolvedSystem) -> String {
     let spec = &sys.spec;
@@ -765,7 +868,7 @@ pub fn ssd_xml(sys: &ResolvedSystem) -> String {
             "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" \
              source=\"{}\" implementation=\"CoSimulation\">",
             escape(&c.name),
-            escape(&fmu_path(&c.fmu))
+            escape(&component_fmu_path(c))
         );
         connectors_xml(&mut o, "        ", &c.connectors);
         if !c.parameters.is_empty() {
@@ -939,7 +1042,25 @@ pub fn write_ssp(spec: &SystemSpec, fmu_dir: &Path, out_dir: &Path) -> Result<Pa
     for (id, (path, _)) in &fmus {
         let bytes =
             std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-        files.push((fmu_path(id), bytes, false));
+        for c in sys.components.iter().filter(|c| &c.fmu == id) {
+            if !c.parameters.is_empty() {
+                let values: Vec<(String, String)> = c
+                    .parameters
+                    .iter()
+                    .map(|(k, v)| (k.clone(), value_text(v)))
+                    .collect();
+                let copy = configured_fmu(&bytes, &values)
+                    .map_err(|e| format!("component {}: {e}", c.name))?;
+                files.push((component_fmu_path(c), copy, false));
+            }
+        }
+        if sys
+            .components
+            .iter()
+            .any(|c| &c.fmu == id && c.parameters.is_empty())
+        {
+            files.push((fmu_path(id), bytes, false));
+        }
     }
     for c in &sys.components {
         if !c.parameters.is_empty() {
@@ -992,61 +1113,29 @@ fn heater_robot(spec: SystemSpec) -> SystemSpec {
         )
 }
 
-/// Time [s] and currents I_A, I_B [A] of the open-loop Fig. 11 manoeuvre with currents: a
-/// left turn (A closed), a straight part (both closed), a right turn (A released, B held
-/// closed), straight (both closed), both released. Piecewise linear, 0.1 s ramps.
-pub const FIG11_CURRENTS: &[(f64, f64, f64)] = &[
-    (0.0, 0.0, 0.0),
-    (2.0, 0.0, 0.0),
-    (2.1, 12.0, 0.0),
-    (3.6, 12.0, 0.0),
-    (3.7, 5.0, 0.0),
-    (6.2, 5.0, 0.0),
-    (6.3, 5.0, 12.0),
-    (7.8, 5.0, 12.0),
-    (7.9, 5.0, 5.0),
-    (9.8, 5.0, 5.0),
-    (9.9, 0.0, 5.0),
-    (19.5, 0.0, 5.0),
-    (19.6, 12.0, 5.0),
-    (20.8, 12.0, 5.0),
-    (20.9, 5.0, 5.0),
-    (23.6, 5.0, 5.0),
-    (23.7, 0.0, 0.0),
-    (30.0, 0.0, 0.0),
-];
-
-/// The current profile as CSV (`time,I_A,I_B`).
-pub fn fig11_currents_csv() -> String {
-    let mut s = String::from("time,I_A,I_B\n");
-    for (t, a, b) in FIG11_CURRENTS {
-        let _ = writeln!(s, "{},{},{}", real(*t), real(*a), real(*b));
-    }
-    s
-}
-
-/// Open loop: currents (system inputs `I_A`, `I_B`, profile in `resources/currents.csv`) →
-/// heater → robot.
+/// Open loop: current profile → heater → robot. The currents come from `CurrentProfile.fmu`,
+/// whose default profile is the Fig. 11 manoeuvre ([`crate::profile::FIG11_CURRENTS`]): a
+/// source every master runs (SSP 1.0 has no signal source of its own).
 pub fn open_loop_fig11() -> SystemSpec {
-    let stop = FIG11_CURRENTS.last().map_or(30.0, |r| r.0);
+    let stop = crate::profile::FIG11_CURRENTS.last().map_or(30.0, |r| r.0);
     let spec = SystemSpec::new(
         "OpenLoopFig11",
-        "Fig. 11 of Fonseca & Savi (2020) driven by heater currents: the system inputs I_A, I_B \
-         follow resources/currents.csv (time,I_A,I_B, piecewise linear), the heater turns them \
-         into SMA temperatures, the robot (speed-driven, 2 m/s) turns left, goes straight, \
-         turns right, goes straight",
+        "Fig. 11 of Fonseca & Savi (2020) driven by heater currents: the current profile \
+         (piecewise linear, 0.1 s ramps) feeds the heater, the heater turns the currents into \
+         SMA temperatures, the robot (speed-driven, 2 m/s) turns left, goes straight, turns \
+         right, goes straight",
         stop,
         0.01,
     )
+    .component("currents", "CurrentProfile")
     .component("heater", "SmaHeater")
     .component("robot", "OrigamiRobot")
-    .connect("I_A", "heater.I_A")
-    .connect("I_B", "heater.I_B");
+    .connect_same("currents", "heater", &["I_A", "I_B"]);
     let spec = heater_robot(spec)
         .expose("robot", &["Phi", "x_G", "y_G"])
         .expose("heater", &["T_A", "T_B", "P_el"])
-        .record("robot", &["R_A", "R_B"])
-        .file("currents.csv", fig11_currents_csv().into_bytes());
+        .expose("currents", &["I_A", "I_B"])
+        .record("robot", &["R_A", "R_B"]);
     robot_speed_driven(spec)
 }
 

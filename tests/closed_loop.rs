@@ -83,7 +83,7 @@ fn system<'a>(
     let names = ["robot", "heater", "controller"];
     let mut sys = System::new();
     for ((api, md), name) in f.api.iter().zip(&f.md).zip(names) {
-        sys.add_fmu(Instance::new(api, md, name, kind, None, false).unwrap());
+        sys.add_fmu(Instance::new(api, md, name, kind, None, false, true).unwrap());
     }
     let (r, c) = (sys.fmu(0).unwrap(), sys.fmu(2).unwrap());
     for (n, v) in [("drive_mode", 2.0), ("v", 2.0), ("v_ref", 2.0)] {
@@ -136,7 +136,8 @@ struct Run {
     trace: Vec<[f64; 7]>,
     t_peak: f64,
     closest: Vec<f64>,
-    /// fmi2DoStep calls that returned fmi2Warning (the controller reports a fault).
+    /// Messages the FMUs logged with the status fmi2Warning (the controller reports a fault;
+    /// every call returned fmi2OK).
     warnings: usize,
 }
 

@@ -14,7 +14,7 @@ origami_robot::fmi2_functions!(origami_robot::robot_fmu::RobotFmu);
 
 mod common;
 use common::alloc::allocations;
-use common::log::{callbacks, Log};
+use common::log::{callbacks, reports, Log};
 use fmi2Status::*;
 
 fn vr(name: &str) -> u32 {
@@ -593,9 +593,10 @@ fn call_sequence_and_bad_steps_are_errors() {
 }
 
 /// The lift-off watch only reads the solver's accepted points and dense output: with
-/// `lift_off = warn` the states are the same bits as with `ignore`, the steps where a
-/// wheel first lifts off return fmi2Warning (once per wheel, with the located time inside
-/// that step), and every other step fmi2OK.
+/// `lift_off = warn` the states are the same bits as with `ignore`, every step returns fmi2OK
+/// (fmusim and OMSimulator stop on anything else), and the steps where a wheel first lifts
+/// off report it in the log (status fmi2Warning, once per wheel, with the located time
+/// inside that step).
 #[test]
 fn the_lift_off_watch_leaves_the_solution_bit_for_bit() {
     let run = |lift_off: f64| {
@@ -611,11 +612,11 @@ fn the_lift_off_watch_leaves_the_solution_bit_for_bit() {
         for k in 0..200 {
             let t = k as f64 * h;
             assert_eq!(cs.set("T_A", t_a_pulse(t + 0.5 * h)), fmi2OK);
-            match cs.step(t, h) {
-                fmi2OK => {}
-                fmi2Warning => warned_at.push((t, cs.last())),
-                s => panic!("t = {t}: {s:?} {}", cs.last()),
-            }
+            let before = reports(&cs.log).len();
+            assert_eq!(cs.step(t, h), fmi2OK, "t = {t}: {}", cs.last());
+            let logged = reports(&cs.log);
+            assert!(logged.len() <= before + 1, "{logged:?}");
+            warned_at.extend(logged[before..].iter().map(|m| (t, m.clone())));
             states.push(cs.states().map(f64::to_bits));
         }
         (states, warned_at)

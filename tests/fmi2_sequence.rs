@@ -93,11 +93,15 @@ impl Fmu {
         unsafe {
             assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK);
             let mut info = fmi2EventInfo::default();
-            // A warning only for a wheel the start pulls off the floor (tests/lift_off.rs).
-            match fmi2NewDiscreteStates(self.c, &mut info) {
-                fmi2OK => {}
-                fmi2Warning => assert!(self.last().message.contains("would lift off")),
-                s => panic!("fmi2NewDiscreteStates: {s:?}"),
+            // A report (in the log) only for a wheel the start pulls off the floor
+            // (tests/lift_off.rs); the call itself returns fmi2OK.
+            let n = self.log.borrow().len();
+            assert_eq!(fmi2NewDiscreteStates(self.c, &mut info), fmi2OK);
+            for r in &self.log.borrow()[n..] {
+                assert!(
+                    r.status != fmi2Warning || r.message.contains("would lift off"),
+                    "{r:?}"
+                );
             }
             assert_eq!(info.newDiscreteStatesNeeded, fmi2False);
             assert_eq!(fmi2EnterContinuousTimeMode(self.c), fmi2OK);
@@ -314,7 +318,8 @@ fn resource_locations() {
 }
 
 /// fmi2SetTime past the stop time: integrators overshoot it (fmpy's CVODE does), so the FMU
-/// says so once (fmi2Warning and a logged message) and then accepts it quietly.
+/// says so once (a message logged with the status fmi2Warning; the call returns fmi2OK) and
+/// then accepts it quietly.
 #[test]
 fn set_time_past_the_stop_time_warns_once() {
     let f = Fmu::new("stop");
@@ -325,11 +330,15 @@ fn set_time_past_the_stop_time_warns_once() {
         assert_eq!(fmi2EnterContinuousTimeMode(f.c), fmi2OK);
         assert_eq!(fmi2SetTime(f.c, 0.9), fmi2OK);
         let n = f.log.borrow().len();
-        assert_eq!(fmi2SetTime(f.c, 1.01), fmi2Warning);
+        assert_eq!(fmi2SetTime(f.c, 1.01), fmi2OK);
         assert!(
             f.last().message.contains("past the stopTime"),
             "{:?}",
             f.last()
+        );
+        assert_eq!(
+            (f.last().status, f.last().category.as_str()),
+            (fmi2Warning, "logStatusWarning")
         );
         assert_eq!(f.log.borrow().len(), n + 1);
         assert_eq!(fmi2SetTime(f.c, 1.02), fmi2OK);
@@ -374,9 +383,15 @@ fn illegal_call_sequences_are_errors() {
         assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
         assert_eq!(f.set_states(&[0.1; NX]), fmi2Error);
         assert_eq!(fmi2Reset(f.c), fmi2OK);
-        // A meaningless tolerance is a warning (it is not used), a stop before the start an error.
-        assert_eq!(fmi2SetupExperiment(f.c, 1, -1.0, 0.0, 0, 0.0), fmi2Warning);
+        // A meaningless tolerance is reported (it is not used), a stop before the start is an
+        // error.
+        assert_eq!(fmi2SetupExperiment(f.c, 1, -1.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(f.last().category, "logStatusWarning");
+        assert!(
+            f.last().message.contains("ignoring tolerance = -1.0"),
+            "{:?}",
+            f.last()
+        );
         assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 1.0, 1, 0.5), fmi2Error);
         assert_eq!(fmi2Reset(f.c), fmi2OK);
         // A regular run works after the reset.
@@ -591,7 +606,7 @@ fn nan_and_invalid_values_are_rejected_by_name() {
 }
 
 #[test]
-fn invalid_inputs_hold_keeps_the_previous_value_with_a_warning() {
+fn invalid_inputs_hold_keeps_the_previous_value_and_reports_it() {
     let policy = vr_of("invalid_inputs").unwrap();
     let f = Fmu::new("hold");
     // The default refuses a 0 K temperature: an error that changes nothing.
@@ -615,10 +630,10 @@ fn invalid_inputs_hold_keeps_the_previous_value_with_a_warning() {
             .filter(|r| r.status == fmi2Warning)
             .count()
     };
-    // Refused by the model (a temperature must be > 0 K) and by the declared range (min 0).
+    // Outside the declared range (200 .. 500 K) and not a number: held, reported, fmi2OK.
     for bad in [0.0, -1.0, f64::NAN] {
         let before = warnings(&f);
-        assert_eq!(f.set_real("T_A", bad), fmi2Warning, "T_A = {bad}");
+        assert_eq!(f.set_real("T_A", bad), fmi2OK, "T_A = {bad}");
         assert_eq!(
             f.real("T_A"),
             288.0,
@@ -626,12 +641,12 @@ fn invalid_inputs_hold_keeps_the_previous_value_with_a_warning() {
         );
         assert_eq!(warnings(&f), before + 1, "one warning per held value");
         let m = f.last().message;
-        assert!(m.contains("T_A") && m.contains("keeps 288 K"), "{m}");
+        assert!(m.contains("T_A") && m.contains("keeps 288.0 K"), "{m}");
     }
     // A usable value is taken; a later unusable one keeps it.
     assert_eq!(f.set_real("T_A", 330.0), fmi2OK);
-    assert_eq!(f.set_real("T_A", 0.0), fmi2Warning);
-    assert!(f.last().message.contains("keeps 330 K"), "{:?}", f.last());
+    assert_eq!(f.set_real("T_A", 0.0), fmi2OK);
+    assert!(f.last().message.contains("keeps 330.0 K"), "{:?}", f.last());
     assert_eq!(f.real("T_A"), 330.0);
     // In one call: the usable values are taken, only the unusable one is held; parameters
     // and states in the same call are set, and an unusable parameter is still an error.
@@ -643,7 +658,7 @@ fn invalid_inputs_hold_keeps_the_previous_value_with_a_warning() {
     let vals = [f64::INFINITY, 301.0, 2.5];
     assert_eq!(
         unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr()) },
-        fmi2Warning
+        fmi2OK
     );
     assert_eq!(
         (f.real("T_A"), f.real("T_B"), f.real("xi")),
@@ -659,7 +674,7 @@ fn invalid_inputs_hold_keeps_the_previous_value_with_a_warning() {
         g.to_continuous();
     }
     let (_, dx_before) = f.derivatives();
-    assert_eq!(f.set_real("T_B", -3.0), fmi2Warning);
+    assert_eq!(f.set_real("T_B", -3.0), fmi2OK);
     assert_eq!(f.set_real("tau_A", 0.25), fmi2OK);
     assert_eq!(reference.set_real("tau_A", 0.25), fmi2OK);
     let (s, dx) = f.derivatives();

@@ -971,9 +971,9 @@ fn sampled_controller_and_heater_co_simulation_equal_fmi2() {
             let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
             let st3 = s3::fmi3DoStep(c, t, 0.05, 0, &mut e, &mut term, &mut early, &mut last);
             let st2 = s2::fmi2DoStep(c2, t, 0.05, 0);
-            // The controller's reports (a waypoint given up, ...) are warnings in both.
+            // The controller's reports (a waypoint given up, ...) are logged; the steps are OK.
             assert_eq!(st3 as i32, st2 as i32, "t = {t}: {:?}", s3i.log.borrow());
-            assert!(st3 <= fmi3Warning);
+            assert_eq!(st3, fmi3OK);
             assert_eq!((e, term, early), (0, 0, 0));
             t = last;
             let mut a = vec![0.0; outs.len()];
@@ -1032,7 +1032,7 @@ fn sampled_controller_and_heater_co_simulation_equal_fmi2() {
             let s3 = h3::fmi3DoStep(c, t, 0.1, 0, &mut e, &mut term, &mut early, &mut last);
             let s2 = h2::fmi2DoStep(c2, t, 0.1, 0);
             assert_eq!(s3 as i32, s2 as i32, "{:?}", log3.borrow());
-            assert!(s3 <= fmi3Warning);
+            assert_eq!(s3, fmi3OK);
             t = last;
         }
         let mut a = vec![0.0; 3];
@@ -1100,7 +1100,7 @@ fn a_model_stop_is_terminate_simulation_not_discard() {
 }
 
 #[test]
-fn invalid_inputs_hold_is_an_fmi3_warning_that_keeps_the_value() {
+fn invalid_inputs_hold_keeps_the_value_reports_it_and_returns_ok() {
     let s = steering3(true);
     let c = s.c;
     let (policy, t_a, x_g) = (
@@ -1126,11 +1126,11 @@ fn invalid_inputs_hold_is_an_fmi3_warning_that_keeps_the_value() {
         let vrs = [t_a, x_g];
         assert_eq!(
             s3::fmi3SetFloat64(c, vrs.as_ptr(), 2, [0.0, 3.5].as_ptr(), 2),
-            fmi3Warning
+            fmi3OK
         );
         assert_eq!((get(t_a), get(x_g)), (before, 3.5));
         assert!(
-            logged(&s.log, &format!("T_A keeps {before} K")),
+            logged(&s.log, &format!("T_A keeps {before:?} K")),
             "{:?}",
             s.log.borrow()
         );
@@ -1163,7 +1163,7 @@ fn the_heater_holds_a_value_outside_the_declared_range_that_its_model_would_take
             v
         };
         let start = get();
-        assert_eq!(h2::fmi2SetReal(c, &l1, 1, &-0.01), fmi2Status::fmi2Warning);
+        assert_eq!(h2::fmi2SetReal(c, &l1, 1, &-0.01), ok);
         assert_eq!(get(), start);
         assert!(log.borrow().iter().any(|r| r
             .message

@@ -33,6 +33,11 @@ fn models() -> Vec<(&'static str, String, &'static str)> {
             origami_robot::terrain_fmu::model_description_xml().expect("terrain XML"),
             origami_robot::terrain_fmu::GUID,
         ),
+        (
+            "CurrentProfile",
+            origami_robot::profile_fmu::model_description_xml().expect("profile XML"),
+            origami_robot::profile_fmu::GUID,
+        ),
     ]
 }
 
@@ -174,7 +179,10 @@ fn model_structure_is_consistent() {
         .filter(|v| {
             matches!(
                 v.access,
-                Access::State(_) | Access::Output { .. } | Access::Costly { .. }
+                Access::State(_)
+                    | Access::Output { .. }
+                    | Access::Costly { .. }
+                    | Access::InputsHeld
             )
         })
         .count();
@@ -345,6 +353,11 @@ fn models3() -> Vec<(&'static str, String, &'static str)> {
             xml3::<origami_robot::terrain_fmu::TerrainFmu>().expect("terrain FMI 3.0 XML"),
             origami_robot::terrain_fmu::TOKEN,
         ),
+        (
+            "CurrentProfile",
+            xml3::<origami_robot::profile_fmu::ProfileFmu>().expect("profile FMI 3.0 XML"),
+            origami_robot::profile_fmu::TOKEN,
+        ),
     ]
 }
 
@@ -389,9 +402,53 @@ fn compiled_token_is_the_token_of_the_xml() {
         assert_ne!(attr, guid, "{id}");
         assert_eq!(guid_attribute(&xml2), Some(guid));
         // Any content change changes the token; the token's own value does not.
-        let edited = xml.replacen("causality=\"input\"", "causality=\"input\" ", 1);
+        let edited = xml.replacen("causality=\"output\"", "causality=\"output\" ", 1);
         assert_ne!(token_of_xml(&edited), token_of_xml(&xml), "{id}");
         let retoken = xml.replacen(attr, "whatever", 1);
         assert_eq!(token_of_xml(&retoken), token_of_xml(&xml));
+    }
+}
+
+/// The initial unknowns list their real dependencies (not "everything", which OMSimulator
+/// reads as an algebraic loop between the robot and the terrain): checked on outputs whose
+/// formula is known.
+#[test]
+fn initial_unknowns_name_their_dependencies() {
+    use origami_robot::fmu::initial_dependencies;
+    let names = |table: &[(u32, Vec<(u32, bool)>)], name: &str| -> Vec<&'static str> {
+        let vr = VARIABLES.iter().position(|v| v.name == name).unwrap() as u32;
+        let (_, deps) = table.iter().find(|(u, _)| *u == vr).unwrap();
+        deps.iter()
+            .map(|(k, _)| VARIABLES[*k as usize].name)
+            .collect()
+    };
+    let t = initial_dependencies::<RobotFmu>().unwrap();
+    // m_t = m_G + 2 m_W; x_G from the floor point H, the heading, both radii and d; the
+    // applied soil force from the input and the built-in force's parameters.
+    assert_eq!(names(&t, "m_t"), ["m_G", "m_W"]);
+    assert_eq!(names(&t, "x_G"), ["x", "Phi", "R_A", "R_B", "d"]);
+    assert_eq!(
+        names(&t, "F_A_applied"),
+        ["F_A", "delta1", "omega1", "delta2_A", "omega2", "rho"]
+    );
+    assert!(names(&t, "inputs_held").is_empty());
+    // The robot's position outputs depend on no input, so no loop closes through the terrain.
+    for n in ["x_contact_A", "y_contact_A", "x_contact_B", "y_contact_B"] {
+        assert!(!names(&t, n).contains(&"F_A"), "{n}");
+    }
+    // Every initial unknown of every FMU has a dependencies attribute.
+    for (id, xml, _) in models() {
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        let list = doc
+            .descendants()
+            .find(|n| n.has_tag_name("InitialUnknowns"))
+            .unwrap_or_else(|| panic!("{id} has no InitialUnknowns"));
+        for u in list.children().filter(|n| n.is_element()) {
+            assert!(
+                u.has_attribute("dependencies"),
+                "{id}: {:?}",
+                u.attribute("index")
+            );
+        }
     }
 }

@@ -57,7 +57,7 @@ fn without_the_windows_toolchain_the_linux_fmus_are_packed_and_one_line_says_so(
         "{stdout}"
     );
     assert!(stdout.contains("platforms: linux64\n"), "{stdout}");
-    for id in ["OrigamiRobot", "SmaHeater", "Steering", "Terrain"] {
+    for (_, id) in origami_robot::packaging::FMUS {
         let fmu = dir.path().join(format!("{id}.fmu"));
         let names = entries(&fmu);
         assert!(

@@ -35,7 +35,16 @@ fn instance<'a>(
     md: &'a ModelDescription,
     sc: &Scenario,
 ) -> Instance<'a> {
-    let i = Instance::new(api, md, "terrain", Interface::ModelExchange, None, false).unwrap();
+    let i = Instance::new(
+        api,
+        md,
+        "terrain",
+        Interface::ModelExchange,
+        None,
+        false,
+        true,
+    )
+    .unwrap();
     let f = sc.forcing.unwrap();
     let p = origami_robot::terrain::TerrainParams::from_patches(&sc.patches, f.soil()).unwrap();
     for (k, v) in origami_robot::terrain_fmu::parameter_values(&p) {
@@ -222,8 +231,13 @@ fn the_forces_depend_on_each_wheels_own_contact_point() {
     }
     let xml = origami_robot::terrain_fmu::model_description_xml().unwrap();
     assert!(xml.contains("dependencies=\"1 2\" dependenciesKind=\"dependent dependent\""));
-    // The other FMUs declare nothing by hand: their structure stays sampled.
-    assert!(origami_robot::robot_fmu::RobotFmu::declared_dependencies().is_empty());
+    // The other FMUs declare by hand only what no sample can see: the robot's 0/1 flag
+    // contact_ok; the controller nothing (its structure stays sampled).
+    let robot = origami_robot::robot_fmu::RobotFmu::declared_dependencies();
+    assert_eq!(
+        robot.iter().map(|(u, _)| *u).collect::<Vec<_>>(),
+        ["contact_ok"]
+    );
     assert!(origami_robot::steering_fmu::SteeringFmu::declared_dependencies().is_empty());
 }
 
@@ -237,8 +251,18 @@ fn refused(r: Result<(), origami_robot::master::CallError>) -> String {
 fn bad_parameters_and_inputs_are_refused_with_their_names() {
     let api = origami_robot::fmi2_api!(terrain);
     let md = description();
-    let fresh =
-        || Instance::new(&api, &md, "terrain", Interface::ModelExchange, None, false).unwrap();
+    let fresh = || {
+        Instance::new(
+            &api,
+            &md,
+            "terrain",
+            Interface::ModelExchange,
+            None,
+            false,
+            true,
+        )
+        .unwrap()
+    };
     let init = |i: &Instance| {
         i.setup_experiment(None, 0.0, None)?;
         i.enter_initialization_mode()?;

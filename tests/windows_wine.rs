@@ -20,7 +20,10 @@ use std::time::Instant;
 use origami_robot::master::Api;
 use origami_robot::platform::WINDOWS_X86_64;
 
-const FMUS: [&str; 4] = ["OrigamiRobot", "SmaHeater", "Steering", "Terrain"];
+/// The model identifiers of the project's FMUs.
+fn fmus() -> impl Iterator<Item = &'static str> {
+    origami_robot::packaging::FMUS.iter().map(|(_, id)| *id)
+}
 
 /// DLLs every Windows 10 or newer has (KnownDLLs; bcryptprimitives.dll is where ProcessPrng
 /// lives), besides the `api-ms-win-core-*` API sets.
@@ -200,7 +203,7 @@ fn win64_binaries_export_the_fmi2_functions_and_import_only_system_dlls() {
     // The master's table is a subset (it resolves the functions it calls).
     assert!(Api::SYMBOLS.iter().all(|s| wanted.contains(*s)));
     let dir = tempfile::tempdir().unwrap();
-    for id in FMUS {
+    for id in fmus() {
         let fmu = packed(id);
         let dll_bytes = zip_entry(&fmu, &format!("binaries/win64/{id}.dll"));
         let so_bytes = zip_entry(&fmu, &format!("binaries/linux64/{id}.so"));
@@ -242,7 +245,7 @@ fn fmi3_windows_binaries_export_the_fmi3_functions_and_import_only_system_dlls()
         .map(|s| s.to_string())
         .collect();
     let dir = tempfile::tempdir().unwrap();
-    for id in FMUS {
+    for id in fmus() {
         let fmu = target().join("fmu3").join(format!("{id}.fmu"));
         assert!(fmu.is_file(), "{} missing: build-fmu", fmu.display());
         let dll_bytes = zip_entry(&fmu, &format!("binaries/x86_64-windows/{id}.dll"));
@@ -451,7 +454,7 @@ fn fig11_co_simulation_under_wine_equals_linux() {
 fn windows_resource_uris_and_instance_names_under_wine() {
     let w = wine();
     let probe = windows_exe("fmu-probe");
-    for id in FMUS {
+    for id in fmus() {
         let out = w
             .command()
             .arg(&probe)

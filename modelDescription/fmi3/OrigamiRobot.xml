@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="OrigamiRobot"
-  instantiationToken="{6c524156-cbac-3cb0-5f89-f02215fcecc0}"
+  instantiationToken="{04655e73-e484-80bd-ab8c-7d5d98671a5f}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -112,7 +112,7 @@
     </EnumerationType>
     <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
       <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
-      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+      <Item name="hold" value="2" description="The input keeps its previous value, reported in the log (at most 10 times in a row)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -126,7 +126,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="105"
+      valueReference="107"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"
@@ -139,7 +139,8 @@
       variability="continuous"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="288.0"/>
     <Float64
       name="T_B"
@@ -149,7 +150,8 @@
       variability="continuous"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="288.0"/>
     <Float64
       name="tau_A"
@@ -158,6 +160,8 @@
       causality="input"
       variability="continuous"
       unit="N.m"
+      min="-100.0"
+      max="100.0"
       start="0.0"/>
     <Float64
       name="tau_B"
@@ -166,6 +170,8 @@
       causality="input"
       variability="continuous"
       unit="N.m"
+      min="-100.0"
+      max="100.0"
       start="0.0"/>
     <Float64
       name="F_A"
@@ -174,6 +180,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-10000.0"
+      max="10000.0"
       start="0.0"/>
     <Float64
       name="F_B"
@@ -182,6 +190,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-10000.0"
+      max="10000.0"
       start="0.0"/>
     <Float64
       name="v_ref"
@@ -190,6 +200,8 @@
       causality="input"
       variability="continuous"
       unit="m/s"
+      min="-100.0"
+      max="100.0"
       start="2.0"/>
     <Float64
       name="x"
@@ -639,7 +651,7 @@
       variability="fixed"
       initial="exact"
       unit="kg"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.1"/>
     <Float64
       name="m_W"
@@ -649,7 +661,7 @@
       variability="fixed"
       initial="exact"
       unit="kg"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.032"/>
     <Float64
       name="M"
@@ -679,7 +691,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.25"/>
     <Float64
       name="chassis_lx"
@@ -729,7 +741,7 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="0.001"
       start="0.05"/>
     <Float64
       name="c1"
@@ -739,7 +751,7 @@
       variability="fixed"
       initial="exact"
       unit="Pa/K"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="5000000.0"/>
     <Float64
       name="c2"
@@ -749,7 +761,7 @@
       variability="fixed"
       initial="exact"
       unit="Pa"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="70000000000.0"/>
     <Float64
       name="c3"
@@ -759,7 +771,7 @@
       variability="fixed"
       initial="exact"
       unit="Pa"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="7000000000000.0"/>
     <Float64
       name="T_M"
@@ -770,7 +782,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="291.4"/>
     <Float64
       name="d_S"
@@ -780,7 +793,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.001"/>
     <Float64
       name="D_S"
@@ -790,7 +803,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.0025"/>
     <Float64
       name="N_S"
@@ -800,7 +813,7 @@
       variability="fixed"
       initial="exact"
       unit="1"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="10.0"/>
     <Float64
       name="n_SMA"
@@ -820,7 +833,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       max="1.0"
       start="0.087655"/>
     <Float64
@@ -831,7 +844,7 @@
       variability="fixed"
       initial="exact"
       unit="Pa"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="30000000000.0"/>
     <Float64
       name="d_E"
@@ -841,7 +854,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.002"/>
     <Float64
       name="D_E"
@@ -851,7 +864,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.03"/>
     <Float64
       name="N_E"
@@ -861,7 +874,7 @@
       variability="fixed"
       initial="exact"
       unit="1"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="40.0"/>
     <Float64
       name="L2_0"
@@ -871,7 +884,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       max="1.0"
       start="0.1"/>
     <Float64
@@ -882,7 +895,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.0625"/>
     <Float64
       name="b"
@@ -892,7 +905,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.07"/>
     <Float64
       name="r"
@@ -912,8 +925,8 @@
       variability="fixed"
       initial="exact"
       unit="rad"
-      min="0.0"
-      max="1.5707963267948966"
+      min="2.2250738585072014e-308"
+      max="1.5707963267948963"
       start="0.6981317007977318"/>
     <Float64
       name="m_t"
@@ -1000,7 +1013,7 @@
     <Enumeration
       name="invalid_inputs"
       valueReference="96"
-      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (reported in the log; the 11th hold of the same input in a row is an error)"
       causality="parameter"
       variability="fixed"
       initial="exact"
@@ -1076,16 +1089,31 @@
       variability="continuous"
       initial="calculated"
       unit="N"/>
+    <Int32
+      name="max_steps"
+      valueReference="105"
+      description="Most internal steps (accepted, rejected or discarded trials of the embedded solver, and time events) one DoStep may take; a step that needs more stops with fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      start="100000"/>
+    <Int32
+      name="inputs_held"
+      valueReference="106"
+      description="Input values held so far under invalid_inputs = hold (a value that could not be used, replaced by the input&apos;s previous one): a master can watch it for stale inputs"
+      causality="output"
+      variability="discrete"
+      initial="calculated"/>
     <Float64
       name="eventIndicator.N_A"
-      valueReference="106"
+      valueReference="108"
       description="Event indicator: Normal force on wheel A [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator.N_B"
-      valueReference="107"
+      valueReference="109"
       description="Event indicator: Normal force on wheel B [N]: negative when the floor would pull it down"
       causality="local"
       variability="continuous"
@@ -1134,9 +1162,10 @@
     <Output valueReference="91" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="92" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="93" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="94" dependencies=""/>
+    <Output valueReference="94" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="103" dependencies="4" dependenciesKind="constant"/>
     <Output valueReference="104" dependencies="5" dependenciesKind="constant"/>
+    <Output valueReference="106" dependencies=""/>
     <ContinuousStateDerivative valueReference="16" dependencies="9 12" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="17" dependencies="9 12" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="18" dependencies="13" dependenciesKind="constant"/>
@@ -1146,57 +1175,58 @@
     <ContinuousStateDerivative valueReference="22" dependencies="2 3 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="23" dependencies="0 1 4 5 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="24" dependencies="0 1 4 5 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="16"/>
-    <InitialUnknown valueReference="17"/>
-    <InitialUnknown valueReference="18"/>
-    <InitialUnknown valueReference="19"/>
-    <InitialUnknown valueReference="20"/>
-    <InitialUnknown valueReference="21"/>
-    <InitialUnknown valueReference="22"/>
-    <InitialUnknown valueReference="23"/>
-    <InitialUnknown valueReference="24"/>
-    <InitialUnknown valueReference="25"/>
-    <InitialUnknown valueReference="26"/>
-    <InitialUnknown valueReference="27"/>
-    <InitialUnknown valueReference="28"/>
-    <InitialUnknown valueReference="29"/>
-    <InitialUnknown valueReference="30"/>
-    <InitialUnknown valueReference="31"/>
-    <InitialUnknown valueReference="32"/>
-    <InitialUnknown valueReference="33"/>
-    <InitialUnknown valueReference="34"/>
-    <InitialUnknown valueReference="35"/>
-    <InitialUnknown valueReference="36"/>
-    <InitialUnknown valueReference="37"/>
-    <InitialUnknown valueReference="38"/>
-    <InitialUnknown valueReference="39"/>
-    <InitialUnknown valueReference="40"/>
-    <InitialUnknown valueReference="41"/>
-    <InitialUnknown valueReference="42"/>
-    <InitialUnknown valueReference="43"/>
-    <InitialUnknown valueReference="44"/>
-    <InitialUnknown valueReference="45"/>
-    <InitialUnknown valueReference="46"/>
-    <InitialUnknown valueReference="47"/>
-    <InitialUnknown valueReference="48"/>
-    <InitialUnknown valueReference="49"/>
-    <InitialUnknown valueReference="50"/>
-    <InitialUnknown valueReference="51"/>
-    <InitialUnknown valueReference="52"/>
-    <InitialUnknown valueReference="53"/>
-    <InitialUnknown valueReference="54"/>
-    <InitialUnknown valueReference="86"/>
-    <InitialUnknown valueReference="87"/>
-    <InitialUnknown valueReference="88"/>
-    <InitialUnknown valueReference="89"/>
-    <InitialUnknown valueReference="90"/>
-    <InitialUnknown valueReference="91"/>
-    <InitialUnknown valueReference="92"/>
-    <InitialUnknown valueReference="93"/>
-    <InitialUnknown valueReference="94"/>
-    <InitialUnknown valueReference="103"/>
-    <InitialUnknown valueReference="104"/>
-    <EventIndicator valueReference="106"/>
-    <EventIndicator valueReference="107"/>
+    <InitialUnknown valueReference="16" dependencies="9 12" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="17" dependencies="9 12" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="18" dependencies="13" dependenciesKind="constant"/>
+    <InitialUnknown valueReference="19" dependencies="14" dependenciesKind="constant"/>
+    <InitialUnknown valueReference="20" dependencies="15" dependenciesKind="constant"/>
+    <InitialUnknown valueReference="21" dependencies="2 3 6 10 11 12 13 14 15 55 57 58 59 60 61 62 63 64 65 67 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="22" dependencies="2 3 6 10 11 12 13 14 15 55 57 58 59 60 61 62 63 64 65 67 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="23" dependencies="0 1 4 5 10 11 12 13 14 15 56 58 59 60 61 62 64 65 66 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 97 98 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="24" dependencies="0 1 4 5 10 11 12 13 14 15 56 58 59 60 61 62 64 65 66 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 97 98 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="25" dependencies="10 11 62" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="26" dependencies="10 11 12 13 62" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="27" dependencies="10 11 12 13 62" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="28" dependencies="10 11 12 13 14 15 58 59 60 61 62 63 64 65 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="29" dependencies="0 1 10 11 58 59 62 66 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="30" dependencies="0 1 10 11 12 13 14 15 58 59 60 61 62 63 64 65 66 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="31" dependencies="0 10 68 69 70 71 72 73 74 75 76" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="32" dependencies="1 11 68 69 70 71 72 73 74 75 76" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="33" dependencies="10 77 78 79 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="34" dependencies="11 77 78 79 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="35" dependencies="10 11 58 59 62 66" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="36" dependencies="2 6 10 11 12 13 14 15 55 57 58 59 60 61 62 63 64 65 67 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="37" dependencies="3 6 10 11 12 13 14 15 55 57 58 59 60 61 62 63 64 65 67 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="38" dependencies="7 9 10 11 62" dependenciesKind="constant dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="39" dependencies="8 9 10 11 62" dependenciesKind="constant dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="40" dependencies="7 9 10 11 62" dependenciesKind="constant dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="41" dependencies="8 9 10 11 62" dependenciesKind="constant dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="42" dependencies="7 9 10 11 62" dependenciesKind="constant dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="43" dependencies="8 9 10 11 62" dependenciesKind="constant dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="44" dependencies="10 11 62" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="45" dependencies="10 11 62" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="46" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="47" dependencies="11" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="48" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="49" dependencies="15" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="50" dependencies="10 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="51" dependencies="11 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="52" dependencies="2 3 6 10 11 12 13 14 15 55 57 58 59 60 61 62 63 64 65 67 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="53" dependencies="4 5 14 15 97 98 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="54" dependencies="10 11 12 13 14 15 56 57 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="86" dependencies="58 59" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="87" dependencies="77 78 79 80" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="88" dependencies="68 69 70 71" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="89" dependencies="82" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="90" dependencies="82" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="91" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 97 98 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="92" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 97 98 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="93" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 97 98 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="94" dependencies="0 1 2 3 4 5 6 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="103" dependencies="4 97 98 99 101 102" dependenciesKind="constant dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="104" dependencies="5 97 98 100 101 102" dependenciesKind="constant dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="106" dependencies=""/>
+    <EventIndicator valueReference="108"/>
+    <EventIndicator valueReference="109"/>
   </ModelStructure>
 </fmiModelDescription>

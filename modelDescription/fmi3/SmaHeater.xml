@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="SmaHeater"
-  instantiationToken="{068045da-b330-74ec-b940-74f569a12ea0}"
+  instantiationToken="{8f4c5b4c-cccf-418f-7ca8-a50e40826601}"
   description="Thermal plant of the SMA springs of the origami-wheel robot: Joule heating, convection and the thermomechanical heat of the Falk springs"
   author="The origami_robot developers"
   version="0.1.0"
@@ -101,7 +101,7 @@
     </EnumerationType>
     <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
       <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
-      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+      <Item name="hold" value="2" description="The input keeps its previous value, reported in the log (at most 10 times in a row)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -115,7 +115,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="49"
+      valueReference="51"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"/>
@@ -126,6 +126,8 @@
       causality="input"
       variability="continuous"
       unit="A"
+      min="-100.0"
+      max="100.0"
       start="0.0"/>
     <Float64
       name="I_B"
@@ -134,6 +136,8 @@
       causality="input"
       variability="continuous"
       unit="A"
+      min="-100.0"
+      max="100.0"
       start="0.0"/>
     <Float64
       name="T_amb"
@@ -143,7 +147,8 @@
       variability="continuous"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="350.0"
       start="288.0"/>
     <Float64
       name="v"
@@ -152,6 +157,8 @@
       causality="input"
       variability="continuous"
       unit="m/s"
+      min="-100.0"
+      max="100.0"
       start="0.0"/>
     <Float64
       name="L1_A"
@@ -161,6 +168,7 @@
       variability="continuous"
       unit="m"
       min="0.0"
+      max="1.0"
       start="0.087655"/>
     <Float64
       name="L1_B"
@@ -170,6 +178,7 @@
       variability="continuous"
       unit="m"
       min="0.0"
+      max="1.0"
       start="0.087655"/>
     <Float64
       name="L1_A_dot"
@@ -178,6 +187,8 @@
       causality="input"
       variability="continuous"
       unit="m/s"
+      min="-100.0"
+      max="100.0"
       start="0.0"/>
     <Float64
       name="L1_B_dot"
@@ -186,6 +197,8 @@
       causality="input"
       variability="continuous"
       unit="m/s"
+      min="-100.0"
+      max="100.0"
       start="0.0"/>
     <Float64
       name="T_A"
@@ -356,7 +369,7 @@
       variability="fixed"
       initial="exact"
       unit="Ohm.m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="8e-7"/>
     <Float64
       name="rho_e_austenite"
@@ -366,7 +379,7 @@
       variability="fixed"
       initial="exact"
       unit="Ohm.m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="1e-6"/>
     <Float64
       name="density"
@@ -376,7 +389,7 @@
       variability="fixed"
       initial="exact"
       unit="kg/m3"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="6450.0"/>
     <Float64
       name="specific_heat"
@@ -386,7 +399,7 @@
       variability="fixed"
       initial="exact"
       unit="J/(kg.K)"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="837.0"/>
     <Float64
       name="h_natural"
@@ -396,7 +409,7 @@
       variability="fixed"
       initial="exact"
       unit="W/(m2.K)"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="27.3"/>
     <Float64
       name="air_conductivity"
@@ -406,7 +419,7 @@
       variability="fixed"
       initial="exact"
       unit="W/(m.K)"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.0274"/>
     <Float64
       name="air_viscosity"
@@ -416,7 +429,7 @@
       variability="fixed"
       initial="exact"
       unit="m2/s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="1.74e-5"/>
     <Float64
       name="air_prandtl"
@@ -426,7 +439,7 @@
       variability="fixed"
       initial="exact"
       unit="1"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.705"/>
     <Float64
       name="air_speed_factor"
@@ -446,7 +459,7 @@
       variability="fixed"
       initial="exact"
       unit="Pa/K"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="5000000.0"/>
     <Float64
       name="c2"
@@ -456,7 +469,7 @@
       variability="fixed"
       initial="exact"
       unit="Pa"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="70000000000.0"/>
     <Float64
       name="c3"
@@ -466,7 +479,7 @@
       variability="fixed"
       initial="exact"
       unit="Pa"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="7000000000000.0"/>
     <Float64
       name="T_M"
@@ -477,7 +490,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="291.4"/>
     <Float64
       name="d_S"
@@ -487,7 +501,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.001"/>
     <Float64
       name="D_S"
@@ -497,7 +511,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.0025"/>
     <Float64
       name="N_S"
@@ -507,7 +521,7 @@
       variability="fixed"
       initial="exact"
       unit="1"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="10.0"/>
     <Float64
       name="n_SMA"
@@ -517,7 +531,7 @@
       variability="fixed"
       initial="exact"
       unit="1"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="8.0"/>
     <Float64
       name="L1_0"
@@ -527,7 +541,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       max="1.0"
       start="0.087655"/>
     <Float64
@@ -558,12 +572,27 @@
     <Enumeration
       name="invalid_inputs"
       valueReference="48"
-      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (reported in the log; the 11th hold of the same input in a row is an error)"
       causality="parameter"
       variability="fixed"
       initial="exact"
       declaredType="InvalidInputs"
       start="1"/>
+    <Int32
+      name="max_steps"
+      valueReference="49"
+      description="Most internal steps (accepted, rejected or discarded trials of the embedded solver, and time events) one DoStep may take; a step that needs more stops with fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      start="100000"/>
+    <Int32
+      name="inputs_held"
+      valueReference="50"
+      description="Input values held so far under invalid_inputs = hold (a value that could not be used, replaced by the input&apos;s previous one): a master can watch it for stale inputs"
+      causality="output"
+      variability="discrete"
+      initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies="8" dependenciesKind="constant"/>
@@ -582,26 +611,28 @@
     <Output valueReference="23" dependencies="8" dependenciesKind="dependent"/>
     <Output valueReference="24" dependencies="9" dependenciesKind="dependent"/>
     <Output valueReference="25" dependencies="3" dependenciesKind="dependent"/>
+    <Output valueReference="50" dependencies=""/>
     <ContinuousStateDerivative valueReference="10" dependencies="0 2 3 4 6 8" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="11" dependencies="1 2 3 5 7 9" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="10"/>
-    <InitialUnknown valueReference="11"/>
-    <InitialUnknown valueReference="12"/>
-    <InitialUnknown valueReference="13"/>
-    <InitialUnknown valueReference="14"/>
-    <InitialUnknown valueReference="15"/>
-    <InitialUnknown valueReference="16"/>
-    <InitialUnknown valueReference="17"/>
-    <InitialUnknown valueReference="18"/>
-    <InitialUnknown valueReference="19"/>
-    <InitialUnknown valueReference="20"/>
-    <InitialUnknown valueReference="21"/>
-    <InitialUnknown valueReference="22"/>
-    <InitialUnknown valueReference="23"/>
-    <InitialUnknown valueReference="24"/>
-    <InitialUnknown valueReference="25"/>
-    <InitialUnknown valueReference="45"/>
-    <InitialUnknown valueReference="46"/>
-    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="10" dependencies="0 2 3 4 6 8 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="11" dependencies="1 2 3 5 7 9 26 28 29 30 31 32 33 34 35 36 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="12" dependencies="0 1 8 9 26 27 28 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="13" dependencies="0 8 26 27 28 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="14" dependencies="1 9 26 28 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="15" dependencies="2 3 8 31 32 33 34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="16" dependencies="2 3 9 31 32 33 34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="17" dependencies="4 6 8 36 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="18" dependencies="5 7 9 36 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="19" dependencies="4 6 8 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="20" dependencies="5 7 9 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="21" dependencies="8 26 27 28 36 37 38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="22" dependencies="9 26 28 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="23" dependencies="8 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="24" dependencies="9" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="25" dependencies="3 31 32 33 34 35 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="45" dependencies="29 30 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="46" dependencies="41 42" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="47" dependencies="36 37 38 39" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="50" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Steering"
-  instantiationToken="{7d06c1be-e093-9a45-ed75-210f7efbe69a}"
+  instantiationToken="{134cc201-8c54-5ca1-d6c0-f3358a461469}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -79,7 +79,7 @@
   <TypeDefinitions>
     <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
       <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
-      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+      <Item name="hold" value="2" description="The input keeps its previous value, reported in the log (at most 10 times in a row)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -93,7 +93,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="120"
+      valueReference="122"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"
@@ -130,7 +130,8 @@
       variability="continuous"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="288.0"/>
     <Float64
       name="T_B"
@@ -140,7 +141,8 @@
       variability="continuous"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="288.0"/>
     <Float64
       name="I_A"
@@ -246,7 +248,8 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="0.001"
+      max="1.0"
       start="0.05"/>
     <Int32
       name="n_wp"
@@ -264,7 +267,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="1.0"/>
     <Float64
       name="r_pass"
@@ -274,7 +277,7 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="2.0"/>
     <Float64
       name="t_lead"
@@ -315,7 +318,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="363.0"/>
     <Float64
       name="T_guard"
@@ -327,6 +331,7 @@
       unit="K"
       displayUnit="degC"
       min="0.0"
+      max="300.0"
       start="5.0"/>
     <Float64
       name="T_close"
@@ -337,7 +342,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="343.5"/>
     <Float64
       name="T_open"
@@ -348,7 +354,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="317.5"/>
     <Float64
       name="T_confirm"
@@ -360,6 +367,7 @@
       unit="K"
       displayUnit="degC"
       min="0.0"
+      max="300.0"
       start="3.0"/>
     <Float64
       name="T_heat"
@@ -370,7 +378,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="349.0"/>
     <Float64
       name="T_hold"
@@ -381,7 +390,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="322.5"/>
     <Float64
       name="T_ready"
@@ -392,7 +402,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="500.0"
       start="325.0"/>
     <Float64
       name="k_trim"
@@ -414,6 +425,7 @@
       unit="K"
       displayUnit="degC"
       min="0.0"
+      max="300.0"
       start="12.0"/>
     <Float64
       name="e_on"
@@ -423,7 +435,7 @@
       variability="fixed"
       initial="exact"
       unit="rad"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.7"/>
     <Float64
       name="e_off"
@@ -485,6 +497,7 @@
       unit="K"
       displayUnit="degC"
       min="0.0"
+      max="300.0"
       start="0.3"/>
     <Float64
       name="heat_rate"
@@ -494,7 +507,7 @@
       variability="fixed"
       initial="exact"
       unit="K/s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="25.0"/>
     <Float64
       name="tau_cool"
@@ -504,7 +517,7 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="8.9"/>
     <Float64
       name="T_amb"
@@ -515,7 +528,8 @@
       initial="exact"
       unit="K"
       displayUnit="degC"
-      min="0.0"
+      min="200.0"
+      max="350.0"
       start="288.0"/>
     <Float64
       name="omega_mismatch"
@@ -525,7 +539,7 @@
       variability="fixed"
       initial="exact"
       unit="rad/s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.4"/>
     <Float64
       name="t_mismatch"
@@ -535,7 +549,7 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="1.5"/>
     <Float64
       name="t_filter"
@@ -575,7 +589,7 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="12.0"/>
     <Float64
       name="progress_min"
@@ -605,7 +619,7 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="1.0"/>
     <Float64
       name="t_close_timeout"
@@ -615,7 +629,7 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="8.0"/>
     <Float64
       name="x_wp"
@@ -642,7 +656,7 @@
     <Enumeration
       name="invalid_inputs"
       valueReference="118"
-      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (reported in the log; the 11th hold of the same input in a row is an error)"
       causality="parameter"
       variability="fixed"
       initial="exact"
@@ -656,8 +670,23 @@
       variability="fixed"
       initial="exact"
       unit="s"
-      min="0.0"
+      min="2.2250738585072014e-308"
       start="0.5"/>
+    <Int32
+      name="max_steps"
+      valueReference="120"
+      description="Most internal steps (accepted, rejected or discarded trials of the embedded solver, and time events) one DoStep may take; a step that needs more stops with fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      start="100000"/>
+    <Int32
+      name="inputs_held"
+      valueReference="121"
+      description="Input values held so far under invalid_inputs = hold (a value that could not be used, replaced by the input&apos;s previous one): a master can watch it for stale inputs"
+      causality="output"
+      variability="discrete"
+      initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5"/>
@@ -672,17 +701,19 @@
     <Output valueReference="14"/>
     <Output valueReference="15"/>
     <Output valueReference="16"/>
-    <InitialUnknown valueReference="5"/>
-    <InitialUnknown valueReference="6"/>
-    <InitialUnknown valueReference="7"/>
-    <InitialUnknown valueReference="8"/>
-    <InitialUnknown valueReference="9"/>
-    <InitialUnknown valueReference="10"/>
-    <InitialUnknown valueReference="11"/>
-    <InitialUnknown valueReference="12"/>
-    <InitialUnknown valueReference="13"/>
-    <InitialUnknown valueReference="14"/>
-    <InitialUnknown valueReference="15"/>
-    <InitialUnknown valueReference="16"/>
+    <Output valueReference="121" dependencies=""/>
+    <InitialUnknown valueReference="5" dependencies=""/>
+    <InitialUnknown valueReference="6" dependencies=""/>
+    <InitialUnknown valueReference="7" dependencies=""/>
+    <InitialUnknown valueReference="8" dependencies=""/>
+    <InitialUnknown valueReference="9" dependencies=""/>
+    <InitialUnknown valueReference="10" dependencies=""/>
+    <InitialUnknown valueReference="11" dependencies=""/>
+    <InitialUnknown valueReference="12" dependencies=""/>
+    <InitialUnknown valueReference="13" dependencies=""/>
+    <InitialUnknown valueReference="14" dependencies=""/>
+    <InitialUnknown valueReference="15" dependencies=""/>
+    <InitialUnknown valueReference="16" dependencies=""/>
+    <InitialUnknown valueReference="121" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

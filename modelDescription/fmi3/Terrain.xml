@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Terrain"
-  instantiationToken="{9575c323-5eea-9c78-ab9e-db1367c7317e}"
+  instantiationToken="{63d326ec-24e1-be36-d79b-7f13f056161a}"
   description="Soil patches of the origami-wheel robot&apos;s floor: the paper&apos;s soil force on a wheel while its contact point is on a patch (Fonseca &amp; Savi 2020, Figs. 14-18)"
   author="The origami_robot developers"
   version="0.1.0"
@@ -60,7 +60,7 @@
   <TypeDefinitions>
     <EnumerationType name="InvalidInputs" description="What the FMU does with an input value it cannot use">
       <Item name="refuse" value="1" description="The call is an error and changes nothing"/>
-      <Item name="hold" value="2" description="The input keeps its previous value; the call returns a warning and logs it"/>
+      <Item name="hold" value="2" description="The input keeps its previous value, reported in the log (at most 10 times in a row)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -74,7 +74,7 @@
   <ModelVariables>
     <Float64
       name="time"
-      valueReference="80"
+      valueReference="82"
       description="Simulation time (the independent variable)"
       causality="independent"
       variability="continuous"/>
@@ -251,22 +251,37 @@
     <Enumeration
       name="invalid_inputs"
       valueReference="79"
-      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (a warning)"
+      description="What the FMU does with an input value it cannot use (not finite, outside its range, physically meaningless): refuse the call (an error) or hold the previous value (reported in the log; the 11th hold of the same input in a row is an error)"
       causality="parameter"
       variability="fixed"
       initial="exact"
       declaredType="InvalidInputs"
       start="1"/>
+    <Int32
+      name="max_steps"
+      valueReference="80"
+      description="Most internal steps (accepted, rejected or discarded trials of the embedded solver, and time events) one DoStep may take; a step that needs more stops with fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      start="100000"/>
+    <Int32
+      name="inputs_held"
+      valueReference="81"
+      description="Input values held so far under invalid_inputs = hold (a value that could not be used, replaced by the input&apos;s previous one): a master can watch it for stale inputs"
+      causality="output"
+      variability="discrete"
+      initial="calculated"/>
     <Float64
       name="eventIndicator.patch_A"
-      valueReference="81"
+      valueReference="83"
       description="Event indicator: Signed distance [m] of wheel A&apos;s contact point to the boundary of the patches: positive on a patch"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator.patch_B"
-      valueReference="82"
+      valueReference="84"
       description="Event indicator: Signed distance [m] of wheel B&apos;s contact point to the boundary of the patches: positive on a patch"
       causality="local"
       variability="continuous"
@@ -277,11 +292,13 @@
     <Output valueReference="5" dependencies="2 3" dependenciesKind="dependent dependent"/>
     <Output valueReference="6" dependencies="0 1" dependenciesKind="dependent dependent"/>
     <Output valueReference="7" dependencies="2 3" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="4"/>
-    <InitialUnknown valueReference="5"/>
-    <InitialUnknown valueReference="6"/>
-    <InitialUnknown valueReference="7"/>
-    <EventIndicator valueReference="81"/>
-    <EventIndicator valueReference="82"/>
+    <Output valueReference="81" dependencies=""/>
+    <InitialUnknown valueReference="4" dependencies="0 1 8 9 10 11 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="5" dependencies="2 3 8 9 10 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="6" dependencies="0 1 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="7" dependencies="2 3 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="81" dependencies=""/>
+    <EventIndicator valueReference="83"/>
+    <EventIndicator valueReference="84"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -14,13 +14,26 @@ use super::instance::{FmiResult, Instance, Problem};
 use super::ops::{lookup, OK};
 use super::state::ModelState;
 use super::types::*;
-use super::watch::{self, Watch};
+use super::watch::{self, Watch, WatchMemory};
 use crate::fmu::{Access, At, FmuModel, Reaction};
 use crate::integrate::{EvalError, Failure, Integrator, Options, Snapshot, System};
 use crate::model::ModelError;
 
 /// Absolute tolerance of the embedded solver relative to its relative tolerance.
 pub const ATOL_PER_RTOL: f64 = 1e-2;
+
+/// The longest internal step of the embedded solver [s] (11.6 days): longer than any transient
+/// of these models, and finite, so that the step the error control proposes for a model at
+/// rest (fivefold per step) stays finite however often the solver restarts.
+pub const H_MAX: f64 = 1e6;
+
+/// The embedded solver's options (the tolerances are set at each step).
+fn solver_options() -> Options {
+    Options {
+        h_max: H_MAX,
+        ..Options::default()
+    }
+}
 
 /// The Co-Simulation solver and what a step needs besides the model's values.
 pub struct CoSim {
@@ -35,7 +48,7 @@ pub struct CoSim {
     /// Where the solver is: at or ahead of the FMU's time (dense output in between).
     pub t_int: f64,
     pub x_int: Vec<f64>,
-    /// End of the last communication step that succeeded (fmi2LastSuccessfulTime).
+    /// End of the last communication step that succeeded (the last successful time).
     pub last_successful_time: f64,
     /// The FMU cannot go on (after a discarded step): fmi2Terminated.
     pub terminated: bool,
@@ -46,7 +59,7 @@ pub struct CoSim {
 impl CoSim {
     pub fn new(nx: usize, nu: usize, nz: usize) -> CoSim {
         CoSim {
-            solver: Integrator::for_tolerance(nx, Options::default()),
+            solver: Integrator::for_tolerance(nx, solver_options()),
             du: vec![0.0; nu],
             u0: vec![0.0; nu],
             u_t: vec![0.0; nu],
@@ -77,10 +90,12 @@ impl CoSim {
             x_int: self.x_int.clone(),
             last_successful_time: self.last_successful_time,
             terminated: self.terminated,
+            watch: self.watch.memory(),
         }
     }
 
-    /// Back to a saved solver state (FMU state), so that the next steps repeat bit for bit.
+    /// Back to a saved solver state (FMU state), so that the next steps repeat bit for bit,
+    /// with the same crossings located and reported.
     pub fn restore(&mut self, s: &CsSnapshot) {
         self.solver.restore(&s.solver);
         self.fsal_valid = s.continuation;
@@ -88,7 +103,7 @@ impl CoSim {
         self.x_int.copy_from_slice(&s.x_int);
         self.last_successful_time = s.last_successful_time;
         self.terminated = s.terminated;
-        self.watch.restart();
+        self.watch.recall(&s.watch);
     }
 }
 
@@ -101,6 +116,8 @@ pub struct CsSnapshot {
     pub x_int: Vec<f64>,
     pub last_successful_time: f64,
     pub terminated: bool,
+    /// The event indicators' memory and a stop located ahead of the FMU's time.
+    pub watch: WatchMemory,
 }
 
 /// The model as an ODE for the solver, with the inputs ramped over the step.
@@ -155,6 +172,17 @@ fn ramp(u: &mut [f64], u0: &[f64], du: &[f64], dt: f64) {
     }
 }
 
+/// A value leaving with fmi2OK must be finite.
+fn finite_value(name: &str, v: f64) -> Result<f64, Problem> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Problem::discard(format!(
+            "the derivative of {name} is not finite ({v:?})"
+        )))
+    }
+}
+
 /// Two communication points closer than this (relative) are the same instant.
 const SAME_INSTANT: f64 = 1e-10;
 
@@ -170,13 +198,13 @@ impl<M: FmuModel> Instance<M> {
     pub fn do_step(&mut self, t_comm: f64, h: f64) -> FmiResult {
         if !(h.is_finite() && h > 0.0) {
             return Err(Problem::error(format!(
-                "communicationStepSize = {h} must be a positive finite number"
+                "communicationStepSize = {h:?} must be a positive finite number"
             )));
         }
         let scale = t_comm.abs().max(self.time.abs()).max(1.0);
         if !t_comm.is_finite() || (t_comm - self.time).abs() > SAME_INSTANT * scale {
             return Err(Problem::error(format!(
-                "currentCommunicationPoint = {t_comm} is not the FMU's time {}",
+                "currentCommunicationPoint = {t_comm:?} is not the FMU's time {:?}",
                 self.time
             )));
         }
@@ -184,8 +212,8 @@ impl<M: FmuModel> Instance<M> {
         if let Some(stop) = self.stop_time {
             if t_end > stop + SAME_INSTANT * scale {
                 return Err(Problem::error(format!(
-                    "the step to t = {t_end} goes past the stopTime = {stop} given in \
-                     fmi2SetupExperiment"
+                    "the step to t = {t_end:?} goes past the stopTime = {stop:?} given at the \
+                     start of the experiment"
                 )));
             }
         }
@@ -223,6 +251,11 @@ impl<M: FmuModel> Instance<M> {
         };
         let nx = M::info().nx;
         let model = self.model.as_ref().expect("built above");
+        // The work this step may take (max_steps): solver trials and time events.
+        let budget = M::policy(&self.params).max_steps as usize;
+        let trials_before = self.cs.solver.stats().trials();
+        let mut events = 0usize;
+        let mut spent = false;
         let mut failure = None;
         let mut stop: Option<(f64, String)> = None;
         // What sampled models reported (rare: allocated only then).
@@ -287,6 +320,13 @@ impl<M: FmuModel> Instance<M> {
                         failure = Some(f);
                         break;
                     }
+                    if self.cs.solver.stats().trials() - trials_before + events >= budget
+                        && self.cs.t_int < target
+                        && !self.cs.solver.same_instant(self.cs.t_int, target)
+                    {
+                        spent = true;
+                        break;
+                    }
                     if watch.is_active() {
                         let solver = &mut self.cs.solver;
                         let interval = solver.dense_interval();
@@ -311,7 +351,7 @@ impl<M: FmuModel> Instance<M> {
                         )?;
                     }
                 }
-                if failure.is_some() || stop.is_some() {
+                if failure.is_some() || stop.is_some() || spent {
                     break;
                 }
                 if self.cs.t_int <= target || self.cs.solver.same_instant(target, self.cs.t_int) {
@@ -351,16 +391,27 @@ impl<M: FmuModel> Instance<M> {
                 self.cs.solver.restart();
                 self.cs.t_int = self.time;
                 self.cs.x_int.copy_from_slice(&self.x);
+                events += 1;
+                if target < t_end
+                    && self.cs.solver.stats().trials() - trials_before + events >= budget
+                {
+                    spent = true;
+                    break;
+                }
             }
             if target >= t_end {
                 break;
             }
         }
-        if !reports.is_empty() && (failure.is_some() || stop.is_some()) {
-            self.log(fmi2Status::fmi2Warning, &reports.join("; "));
+        if !reports.is_empty() {
+            self.report(&reports.join("; "));
         }
         if let Some(f) = failure {
             return Err(self.step_failed(t_comm, h, f));
+        }
+        if spent {
+            let trials = self.cs.solver.stats().trials() - trials_before;
+            return Err(self.budget_spent(t_comm, h, budget, trials, events));
         }
         if let Some((ts, m)) = stop {
             return Err(self.stop_at(t_comm, h, ts, &m));
@@ -372,12 +423,7 @@ impl<M: FmuModel> Instance<M> {
         self.cs.last_successful_time = t_end;
         self.cs.fsal_valid = !ramped;
         self.invalidate_values();
-        if reports.is_empty() {
-            OK
-        } else {
-            self.log(fmi2Status::fmi2Warning, &reports.join("; "));
-            Ok(fmi2Status::fmi2Warning)
-        }
+        OK
     }
 
     /// The model ended the run at `ts` (a located crossing): the FMU stays there, on the
@@ -389,30 +435,32 @@ impl<M: FmuModel> Instance<M> {
         } else {
             self.cs.solver.dense(ts, &mut self.x);
         }
-        self.time = ts;
-        ramp(&mut self.u, &self.cs.u0, &self.cs.du, ts - t_comm);
-        self.cs.last_successful_time = ts;
-        self.cs.terminated = true;
+        self.end_step_at(t_comm, ts);
         self.mode = ModelState::STEP_FAILED;
-        self.invalidate();
         Problem::discard(format!(
-            "{message}; the step from t = {t_comm} over {h} s stopped at t = {ts} \
-             (fmi2LastSuccessfulTime)"
+            "{message}; the step from t = {t_comm:?} over {h:?} s stopped at t = {ts:?} \
+             (the last successful time)"
         ))
+    }
+
+    /// A step that ends early: the FMU (whose states are already those of `reached`) stays at
+    /// `reached`, the last successful time, and cannot step on.
+    fn end_step_at(&mut self, t_comm: f64, reached: f64) {
+        self.time = reached;
+        ramp(&mut self.u, &self.cs.u0, &self.cs.du, reached - t_comm);
+        self.cs.last_successful_time = reached;
+        self.cs.terminated = true;
+        self.invalidate();
     }
 
     /// The instance stays at the last point the solver accepted; the step is discarded.
     fn step_failed(&mut self, t_comm: f64, h: f64, failure: Failure) -> Problem {
         let reached = self.cs.t_int;
-        self.time = reached;
         self.x.copy_from_slice(&self.cs.x_int);
-        ramp(&mut self.u, &self.cs.u0, &self.cs.du, reached - t_comm);
-        self.cs.last_successful_time = reached;
-        self.cs.terminated = true;
-        self.invalidate();
+        self.end_step_at(t_comm, reached);
         let message = format!(
-            "the step from t = {t_comm} over {h} s stopped at t = {reached}: {failure}; the \
-             FMU stays at t = {reached} (fmi2LastSuccessfulTime)"
+            "the step from t = {t_comm:?} over {h:?} s stopped at t = {reached:?}: {failure}; the \
+             FMU stays at t = {reached:?} (the last successful time)"
         );
         match failure {
             Failure::StepSizeUnderflow { .. } => {
@@ -421,6 +469,63 @@ impl<M: FmuModel> Instance<M> {
             }
             Failure::Fatal { .. } => Problem::error(message),
         }
+    }
+
+    /// The step took `max_steps` internal steps without reaching its end: the instance stays
+    /// at the last point reached (the last accepted step, or the last time event), the step is
+    /// discarded, and the message names the state that changes fastest there.
+    fn budget_spent(
+        &mut self,
+        t_comm: f64,
+        h: f64,
+        budget: usize,
+        trials: usize,
+        events: usize,
+    ) -> Problem {
+        let reached = if M::info().nx > 0 {
+            self.cs.t_int.max(self.time)
+        } else {
+            self.time
+        };
+        if M::info().nx > 0 {
+            self.x.copy_from_slice(&self.cs.x_int);
+        }
+        self.end_step_at(t_comm, reached);
+        self.mode = ModelState::STEP_FAILED;
+        let fastest = self.fastest_state().unwrap_or_default();
+        let stats = self.cs.solver.stats();
+        Problem::discard(format!(
+            "the step from t = {t_comm:?} over {h:?} s took max_steps = {budget} internal steps \
+             ({trials} solver trials, {events} time events; {} rejected and {} discarded trials \
+             in this run; next trial step {:?} s) and stopped at t = {reached:?} \
+             (the last successful time){fastest}; raise max_steps, or take shorter \
+             communication steps",
+            stats.rejected,
+            stats.discarded,
+            self.cs.solver.next_step(),
+        ))
+    }
+
+    /// "; fastest state: NAME (dNAME/dt = ... UNIT/s)": the state whose rate is largest
+    /// against its error scale (atol + rtol |x|) at the current point.
+    fn fastest_state(&mut self) -> Option<String> {
+        let info = M::info();
+        if info.nx == 0 {
+            return None;
+        }
+        let rtol = self.tolerance.unwrap_or(info.experiment.tolerance);
+        let dx = self.derivatives().ok()?.to_vec();
+        let (i, _) = dx
+            .iter()
+            .zip(&self.x)
+            .map(|(d, x)| d.abs() / (rtol * ATOL_PER_RTOL + rtol * x.abs()))
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))?;
+        let v = &info.variables[info.state_vr(i) as usize];
+        Some(format!(
+            "; fastest state there: {} (d{}/dt = {:?} {}/s)",
+            v.name, v.name, dx[i], v.unit
+        ))
     }
 
     pub fn set_real_input_derivatives(
@@ -446,7 +551,7 @@ impl<M: FmuModel> Instance<M> {
             }
             if !value.is_finite() {
                 return Err(Problem::error(format!(
-                    "the derivative of {} = {value} is not finite",
+                    "the derivative of {} = {value:?} is not finite",
                     v.name
                 )));
             }
@@ -464,9 +569,9 @@ impl<M: FmuModel> Instance<M> {
     ) -> FmiResult {
         for (&vr, &order) in vrs.iter().zip(orders) {
             let v = lookup::<M>(vr)?;
-            if v.causality() != crate::fmu::Causality::Output {
+            if v.causality() != crate::fmu::Causality::Output || v.is_integer() {
                 return Err(Problem::error(format!(
-                    "{} (value reference {vr}) is not an output",
+                    "{} (value reference {vr}) is not a Real output",
                     v.name
                 )));
             }
@@ -481,7 +586,59 @@ impl<M: FmuModel> Instance<M> {
         self.derivatives()?;
         self.seed_x.copy_from_slice(&self.cache.dx);
         self.seed_u.copy_from_slice(&self.cs.du);
-        self.directional(vrs, values)
+        self.directional(vrs, values)?;
+        if self.model.as_ref().is_some_and(M::depends_on_time) {
+            self.add_time_derivatives(vrs, values)?;
+        }
+        OK
+    }
+
+    /// Add to `values` the outputs' partial derivatives with respect to time alone (a model
+    /// with a forcing or a profile of time): the model's exact ones, else a central
+    /// difference over 1e-7 s (relative to the time).
+    fn add_time_derivatives(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
+        let model = self.model.as_ref().expect("built with the derivatives");
+        let derived = self.cache.derived.expect("set with the derivatives");
+        let at = self.at();
+        if let Some(dt) = model.time_derivative_outputs(&at, &derived) {
+            for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+                if let Access::Output { get, .. } = M::info().variables[vr as usize].access {
+                    *out += get(&dt);
+                }
+            }
+            return OK;
+        }
+        let h = 1e-7 * self.time.abs().max(1.0);
+        let mut dx = vec![0.0; M::info().nx];
+        let mut side = |t: f64| -> Result<(M::Outputs, Option<M::Costly>), Problem> {
+            let at = At { t, ..at };
+            let d = model.derivatives(&at, &mut dx)?;
+            let costly = vrs
+                .iter()
+                .any(|&vr| {
+                    matches!(
+                        M::info().variables[vr as usize].access,
+                        Access::Costly { .. }
+                    )
+                })
+                .then(|| model.costly_outputs(&at, &d))
+                .transpose()?;
+            Ok((model.outputs(&at, &d), costly))
+        };
+        let (hi, lo) = (side(self.time + h)?, side(self.time - h)?);
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let v = &M::info().variables[vr as usize];
+            let d = match v.access {
+                Access::Output { get, .. } => (get(&hi.0) - get(&lo.0)) / (2.0 * h),
+                Access::Costly { get, .. } => match (&hi.1, &lo.1) {
+                    (Some(a), Some(b)) => (get(a) - get(b)) / (2.0 * h),
+                    _ => 0.0,
+                },
+                _ => 0.0,
+            };
+            *out = finite_value(v.name, *out + d)?;
+        }
+        OK
     }
 
     pub fn get_status(&self, kind: fmi2StatusKind) -> Result<fmi2Status, Problem> {

@@ -7,20 +7,38 @@
 //! time f64`, `terminated u8`, `continuation u8`, `t_int f64`, `x_int: nx f64`, `h f64`,
 //! `t_old f64`, `h_old f64`, `method u8` (0 Dormand–Prince 5(4), 1 DOP853), `dense output:
 //! 5 nx (5(4)) or 8 nx (DOP853) f64`, `derivative flag u8`, `nx f64` |
+//! the event indicators' memory: `valid u8`, `z_prev: nz f64`, `pending stop flag u8, time f64,
+//! message length u32, message (UTF-8, at most 4096 bytes)` | the layer's bookkeeping:
+//! `warned: nz u8`, `warned past stopTime u8`, `holds in a row: nu u32`, `inputs held u64` |
 //! `number of integer parameters u32` | `i32 ...` | `number of real parameters u32` |
 //! `f64 ...` | `FNV-1a 32-bit checksum of everything before it`.
 //! The FMI 3.0 layer writes the same layout with magic `RSFMI3ST` and its instantiationToken
 //! in place of the GUID ([`Blob`]). A blob with another magic (the other layer's, for one),
 //! version, size, GUID or checksum is refused, and so is one whose values the FMU would
 //! refuse through fmi2SetReal.
-//! Version 4 added the method byte (version 3 had no DOP853).
+//! Version 4 added the method byte (version 3 had no DOP853), version 5 the indicators' memory
+//! and the bookkeeping (a restored run reports the same lift-offs and holds).
 use super::cosim::CsSnapshot;
 use super::instance::Interface;
 use super::state::ModelState;
-use crate::fmu::{Access, FmuModel};
+use super::watch::WatchMemory;
+use crate::fmu::{Access, FmuModel, MAX_CONSECUTIVE_HOLDS};
 use crate::integrate::{Method, Snapshot};
 
-const VERSION: u32 = 4;
+const VERSION: u32 = 5;
+
+/// The longest message of a pending stop a blob may carry [bytes].
+const MAX_MESSAGE: usize = 4096;
+
+/// What the FMI layer keeps about a run besides its values: which event indicators have
+/// reported, whether SetTime past the stopTime was reported, and the held inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bookkeeping {
+    pub warned: Vec<bool>,
+    pub warned_past_stop: bool,
+    pub holds: Vec<u32>,
+    pub inputs_held: u64,
+}
 
 /// Which FMI layer a blob belongs to: the magic, and the model's identity in the header
 /// (the FMI 2.0 GUID or the FMI 3.0 instantiationToken). A blob of one layer is refused by
@@ -79,6 +97,7 @@ pub struct FmuState<M: FmuModel> {
     pub params: M::Params,
     /// `None` when a parameter changed after the last build.
     pub model: Option<M>,
+    pub book: Bookkeeping,
     /// The Co-Simulation solver, so that a restored step repeats bit for bit.
     pub cs: CsSnapshot,
 }
@@ -160,6 +179,30 @@ impl<M: FmuModel> FmuState<M> {
                 .as_deref()
                 .unwrap_or(&vec![0.0; self.x.len()]),
         );
+        let w = &cs.watch;
+        out.push(w.valid as u8);
+        put_all(&mut out, &w.z_prev);
+        match &w.pending_stop {
+            Some((t, m)) => {
+                let m = pending_text(m);
+                out.push(1);
+                out.extend_from_slice(&t.to_le_bytes());
+                out.extend_from_slice(&(m.len() as u32).to_le_bytes());
+                out.extend_from_slice(m.as_bytes());
+            }
+            None => {
+                out.push(0);
+                out.extend_from_slice(&0f64.to_le_bytes());
+                out.extend_from_slice(&0u32.to_le_bytes());
+            }
+        }
+        let b = &self.book;
+        out.extend(b.warned.iter().map(|&w| w as u8));
+        out.push(b.warned_past_stop as u8);
+        for n in &b.holds {
+            out.extend_from_slice(&n.to_le_bytes());
+        }
+        out.extend_from_slice(&b.inputs_held.to_le_bytes());
         out.extend_from_slice(&(integer_params::<M>().count() as u32).to_le_bytes());
         for v in integer_params::<M>() {
             if let Access::Integer { get, .. } = v.access {
@@ -185,6 +228,7 @@ impl<M: FmuModel> FmuState<M> {
 
     pub fn serialized_size_as(&self, kind: Blob) -> usize {
         let info = M::info();
+        let nz = info.event_indicators.len();
         8 + 4
             + 8
             + kind.identity::<M>().len()
@@ -201,6 +245,21 @@ impl<M: FmuModel> FmuState<M> {
             + 8 * self.cs.solver.method.dense_terms() * info.nx
             + 1
             + 8 * info.nx
+            + 1
+            + 8 * nz
+            + 1
+            + 8
+            + 4
+            + self
+                .cs
+                .watch
+                .pending_stop
+                .as_ref()
+                .map_or(0, |(_, m)| pending_text(m).len())
+            + nz
+            + 1
+            + 4 * info.nu
+            + 8
             + 4
             + 4 * integer_params::<M>().count()
             + 4
@@ -294,6 +353,38 @@ impl<M: FmuModel> FmuState<M> {
         let rcont = r.vec(method.dense_terms() * info.nx)?;
         let has_fsal = r.flag()?;
         let k0 = r.vec(info.nx)?;
+        let nz = info.event_indicators.len();
+        let watch_valid = r.flag()?;
+        let z_prev = r.vec(nz)?;
+        let has_pending = r.flag()?;
+        let t_pending = r.f64()?;
+        let n_message = r.u32()? as usize;
+        if n_message > MAX_MESSAGE || (!has_pending && n_message > 0) {
+            return Err(format!(
+                "serialized FMU state has an invalid message length {n_message}"
+            ));
+        }
+        let message = std::str::from_utf8(r.take(n_message)?)
+            .map_err(|_| "serialized FMU state has a message that is not UTF-8".to_string())?
+            .to_owned();
+        if has_pending && !t_pending.is_finite() {
+            return Err(format!(
+                "serialized FMU state has an invalid pending stop time {t_pending}"
+            ));
+        }
+        let pending_stop = has_pending.then_some((t_pending, message));
+        let warned = (0..nz).map(|_| r.flag()).collect::<Result<Vec<_>, _>>()?;
+        let warned_past_stop = r.flag()?;
+        let holds = (0..info.nu)
+            .map(|_| r.u32())
+            .collect::<Result<Vec<_>, _>>()?;
+        if let Some(n) = holds.iter().find(|&&n| n > MAX_CONSECUTIVE_HOLDS) {
+            return Err(format!(
+                "serialized FMU state has {n} holds of an input in a row (at most \
+                 {MAX_CONSECUTIVE_HOLDS})"
+            ));
+        }
+        let inputs_held = r.u64()?;
         let mut params = M::Params::default();
         let ni = r.u32()? as usize;
         if ni != integer_params::<M>().count() {
@@ -305,8 +396,9 @@ impl<M: FmuModel> FmuState<M> {
         for v in integer_params::<M>() {
             let value = r.u32()? as i32;
             if let Access::Integer { set, .. } = v.access {
-                set(&mut params, value)
-                    .map_err(|why| format!("serialized FMU state: {} = {value}: {why}", v.name))?;
+                set(&mut params, value).map_err(|why| {
+                    format!("serialized FMU state: {} = {value:?}: {why}", v.name)
+                })?;
             }
         }
         let nr = r.u32()? as usize;
@@ -320,7 +412,7 @@ impl<M: FmuModel> FmuState<M> {
             let value = r.f64()?;
             if !value.is_finite() || !v.in_bounds(value) {
                 return Err(format!(
-                    "serialized FMU state: parameter {} = {value} is not valid",
+                    "serialized FMU state: parameter {} = {value:?} is not valid",
                     v.name
                 ));
             }
@@ -336,11 +428,20 @@ impl<M: FmuModel> FmuState<M> {
             .iter()
             .chain(&du)
             .chain(&disc)
+            .chain(&z_prev)
             .position(|v| !v.is_finite())
         {
             return Err(format!(
-                "serialized FMU state holds a non-finite value (number {i} of x, du, disc)"
+                "serialized FMU state holds a non-finite value (number {i} of x, du, disc, \
+                 event indicators)"
             ));
+        }
+        for v in info.variables {
+            if let Access::Input(i) = v.access {
+                if let Some(why) = super::inputs::value_problem(v, u[i]) {
+                    return Err(format!("serialized FMU state: {why}"));
+                }
+            }
         }
         M::check_inputs(&u).map_err(|e| format!("serialized FMU state: {e}"))?;
         let model = M::build(&params).map_err(|e| format!("serialized FMU state: {e}"))?;
@@ -370,9 +471,30 @@ impl<M: FmuModel> FmuState<M> {
                 x_int,
                 last_successful_time,
                 terminated,
+                watch: WatchMemory {
+                    valid: watch_valid,
+                    z_prev,
+                    pending_stop,
+                },
+            },
+            book: Bookkeeping {
+                warned,
+                warned_past_stop,
+                holds,
+                inputs_held,
             },
         })
     }
+}
+
+/// A pending stop's message as a blob carries it: at most [`MAX_MESSAGE`] bytes, cut at a
+/// character boundary.
+fn pending_text(m: &str) -> &str {
+    let mut end = m.len().min(MAX_MESSAGE);
+    while !m.is_char_boundary(end) {
+        end -= 1;
+    }
+    &m[..end]
 }
 
 fn method_code(m: Method) -> u8 {
@@ -399,7 +521,7 @@ fn check_times(
     h_next: f64,
     last_successful_time: f64,
 ) -> Result<(), String> {
-    let bad = |what: &str, v: f64| Err(format!("serialized FMU state has an invalid {what} {v}"));
+    let bad = |what: &str, v: f64| Err(format!("serialized FMU state has an invalid {what} {v:?}"));
     if !time.is_finite() {
         return bad("time", time);
     }

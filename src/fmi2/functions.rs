@@ -13,6 +13,7 @@ use super::fmu_state::FmuState;
 use super::guard::{out_ref, panic_message, slice, slice_mut, with_instance};
 use super::instance::{Category, Instance, Interface, Logger, Problem};
 use super::ops::OK;
+use super::start_file::START_FILE;
 use super::state::*;
 use super::types::*;
 use super::uri::resource_path;
@@ -102,7 +103,14 @@ pub unsafe fn instantiate<M: FmuModel>(
             }
         };
         match Instance::<M>::new(name, logger, interface, path) {
-            Ok(inst) => {
+            Ok(mut inst) => {
+                match inst.apply_start_file() {
+                    Ok(0) => {}
+                    Ok(n) => {
+                        inst.log_event(&format!("{n} start values from resources/{START_FILE}"))
+                    }
+                    Err(e) => return fail(&e),
+                }
                 let where_ = inst.resource_path.as_ref().map_or("none".to_owned(), |p| {
                     let kind = if p.is_dir() { "a folder" } else { "not found" };
                     format!("{}, {kind}", p.display())
@@ -552,10 +560,10 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
                 let terminate = out_ref(terminateSimulation, "terminateSimulation")?;
                 *enter = fmi2False;
                 *terminate = fmi2False;
-                let (e, t, status) = inst.completed_integrator_step()?;
+                let (e, t) = inst.completed_integrator_step()?;
                 *enter = e as fmi2Boolean;
                 *terminate = t as fmi2Boolean;
-                Ok(status)
+                OK
             },
         )
     }

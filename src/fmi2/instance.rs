@@ -243,11 +243,10 @@ pub struct Cache<M: FmuModel> {
 }
 
 /// What [`Instance::check_indicators`] found: the model ends the run here, something was
-/// logged (the call returns fmi2Warning).
+/// reported in the log.
 #[derive(Default, Clone, Copy)]
 pub struct Checked {
     pub stop: bool,
-    pub logged: bool,
 }
 
 /// The values an instance returns to at fmi2Reset.
@@ -295,6 +294,10 @@ pub struct Instance<M: FmuModel> {
     pub warned: Vec<bool>,
     /// FMI 3.0 Co-Simulation: the importer accepts early returns from fmi3DoStep.
     pub early_return_allowed: bool,
+    /// Per input: how many of its last values in a row were held (`invalid_inputs = hold`).
+    pub holds: Vec<u32>,
+    /// Input values held so far (the output `inputs_held`).
+    pub inputs_held: u64,
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -346,12 +349,28 @@ impl<M: FmuModel> Instance<M> {
             z: vec![0.0; info.event_indicators.len()],
             warned: vec![false; info.event_indicators.len()],
             early_return_allowed: false,
+            holds: vec![0; info.nu],
+            inputs_held: 0,
         })
     }
 
     pub fn log(&self, status: fmi2Status, message: &str) {
         self.logger
             .log(&self.name, status, Category::for_status(status), message);
+    }
+
+    /// Something the user should hear about on a normal run (a lift-off under `lift_off =
+    /// warn`, a held input, a tolerance replaced): logged with the logger's status
+    /// fmi2Warning in the category `logStatusWarning`, while the call itself returns fmi2OK.
+    /// fmusim and OMSimulator end a run on any status other than OK, so a report never
+    /// travels as a status.
+    pub fn report(&self, message: &str) {
+        self.logger.log(
+            &self.name,
+            fmi2Status::fmi2Warning,
+            Category::Warning,
+            message,
+        );
     }
 
     pub fn log_event(&self, message: &str) {
@@ -372,6 +391,8 @@ impl<M: FmuModel> Instance<M> {
         self.stop_time = None;
         self.warned_past_stop = false;
         self.warned.fill(false);
+        self.holds.fill(0);
+        self.inputs_held = 0;
         self.cs.reset();
         self.invalidate();
     }
@@ -525,9 +546,8 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         for m in warnings.iter().chain(&stop) {
-            self.log(fmi2Status::fmi2Warning, m);
+            self.report(m);
         }
-        checked.logged = !warnings.is_empty() || stop.is_some();
         checked.stop = stop.is_some();
         Ok(checked)
     }

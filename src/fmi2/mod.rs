@@ -11,6 +11,7 @@ pub mod guid;
 mod inputs;
 pub(crate) mod instance;
 pub(crate) mod ops;
+pub mod start_file;
 mod state;
 pub mod types;
 pub mod uri;

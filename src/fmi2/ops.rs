@@ -1,13 +1,18 @@
 //! What each common and Model Exchange function does to an instance, in plain Rust (slices,
 //! no raw pointers), for any model.
-use super::fmu_state::FmuState;
-use super::inputs::value_problem;
+use super::fmu_state::{Bookkeeping, FmuState};
+use super::inputs::{same_bits, value_problem};
 use super::instance::{FmiResult, Instance, Interface, Problem};
 use super::state::*;
 use super::types::*;
 use crate::fmu::{Access, At, FmuModel, Variable};
 
 pub(crate) const OK: FmiResult = Ok(fmi2Status::fmi2OK);
+
+/// The smallest relative tolerance the embedded solver is given: below it the error control
+/// asks for steps whose rounding errors exceed the tolerance (about 450 ulps of a state), so
+/// every step would be a Discard. A smaller tolerance is replaced by this one, with a report.
+pub const MIN_TOLERANCE: f64 = 1e-13;
 
 pub(crate) fn lookup<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Problem> {
     M::info().by_vr(vr).ok_or_else(|| {
@@ -16,11 +21,6 @@ pub(crate) fn lookup<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Probl
             M::info().variables.len() - 1
         ))
     })
-}
-
-/// Bitwise equality (so that 0.0 and -0.0, which a model may treat differently, differ).
-fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 fn check_len(what: &str, n: usize, nx: usize) -> Result<(), Problem> {
@@ -39,7 +39,7 @@ fn finite_out<M: FmuModel>(v: &Variable<M>, value: f64) -> Result<f64, Problem> 
         Ok(value)
     } else {
         Err(Problem::discard(format!(
-            "{} = {value} is not finite at this point",
+            "{} = {value:?} is not finite at this point",
             v.name
         )))
     }
@@ -53,38 +53,41 @@ impl<M: FmuModel> Instance<M> {
         stop: Option<f64>,
     ) -> FmiResult {
         if !start.is_finite() {
-            return Err(Problem::error(format!("startTime = {start} is not finite")));
+            return Err(Problem::error(format!(
+                "startTime = {start:?} is not finite"
+            )));
         }
         if let Some(t) = stop {
             if !t.is_finite() {
-                return Err(Problem::error(format!("stopTime = {t} is not finite")));
+                return Err(Problem::error(format!("stopTime = {t:?} is not finite")));
             }
             if t < start {
                 return Err(Problem::error(format!(
-                    "stopTime = {t} is before startTime = {start}"
+                    "stopTime = {t:?} is before startTime = {start:?}"
                 )));
             }
         }
         self.stop_time = stop;
         self.time = start;
-        match tolerance {
+        self.tolerance = match tolerance {
             Some(t) if !(t.is_finite() && t > 0.0 && t < 1.0) => {
-                self.tolerance = None;
-                self.log(
-                    fmi2Status::fmi2Warning,
-                    &format!(
-                        "fmi2SetupExperiment: ignoring tolerance = {t} (must be in (0, 1)); \
-                         the default {} is used",
-                        M::info().experiment.tolerance
-                    ),
-                );
-                Ok(fmi2Status::fmi2Warning)
+                self.report(&format!(
+                    "SetupExperiment: ignoring tolerance = {t:?} (must be in (0, 1)); the \
+                     default {:?} is used",
+                    M::info().experiment.tolerance
+                ));
+                None
             }
-            _ => {
-                self.tolerance = tolerance;
-                OK
+            Some(t) if t < MIN_TOLERANCE => {
+                self.report(&format!(
+                    "SetupExperiment: tolerance = {t:?} is below what the embedded solver can \
+                     reach in double precision; {MIN_TOLERANCE:?} is used"
+                ));
+                Some(MIN_TOLERANCE)
             }
-        }
+            t => t,
+        };
+        OK
     }
 
     pub fn enter_initialization_mode(&mut self) -> FmiResult {
@@ -139,7 +142,7 @@ impl<M: FmuModel> Instance<M> {
                 Access::Costly { get, .. } => get(self.costly()?),
                 Access::Param { get, .. } => get(&self.params),
                 Access::Calculated(f) => f(self.model()?),
-                Access::Integer { .. } => {
+                Access::Integer { .. } | Access::InputsHeld => {
                     return Err(Problem::error(format!(
                         "{} (value reference {vr}) is an Integer or Enumeration: use \
                          fmi2GetInteger",
@@ -212,6 +215,8 @@ impl<M: FmuModel> Instance<M> {
         let mut status = fmi2Status::fmi2OK;
         if !same_bits(&self.u_new, &self.u) {
             status = self.accept_inputs(vrs, values)?;
+        } else {
+            self.usable(vrs);
         }
         let u_changed = !same_bits(&self.u_new, &self.u);
         let x_changed = !same_bits(&self.x_new, &self.x);
@@ -237,6 +242,7 @@ impl<M: FmuModel> Instance<M> {
             let v = lookup::<M>(vr)?;
             match v.access {
                 Access::Integer { get, .. } => *out = get(&self.params),
+                Access::InputsHeld => *out = i32::try_from(self.inputs_held).unwrap_or(i32::MAX),
                 _ => {
                     return Err(Problem::error(format!(
                         "{} (value reference {vr}) is not an Integer or Enumeration",
@@ -253,8 +259,13 @@ impl<M: FmuModel> Instance<M> {
         for (&vr, &value) in vrs.iter().zip(values.iter()) {
             let v = lookup::<M>(vr)?;
             let Access::Integer { set, .. } = v.access else {
+                let why = if v.is_integer() {
+                    "is calculated by the FMU and cannot be set"
+                } else {
+                    "is not an Integer or Enumeration"
+                };
                 return Err(Problem::error(format!(
-                    "{} (value reference {vr}) is not an Integer or Enumeration",
+                    "{} (value reference {vr}) {why}",
                     v.name
                 )));
             };
@@ -288,23 +299,18 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_time(&mut self, t: f64) -> FmiResult {
         if !t.is_finite() {
-            return Err(Problem::error(format!("time = {t} is not finite")));
+            return Err(Problem::error(format!("time = {t:?} is not finite")));
         }
-        let mut status = fmi2Status::fmi2OK;
         if let Some(stop) = self.stop_time {
             // Integrators evaluate past the stop time (fmpy's CVODE by up to a step): the
             // model is valid there, so say it once instead of refusing (FMI 2.0 would allow
             // fmi2Error, which stops those importers).
             if t > stop + 1e-9 * stop.abs().max(1.0) && !self.warned_past_stop {
                 self.warned_past_stop = true;
-                self.log(
-                    fmi2Status::fmi2Warning,
-                    &format!(
-                        "fmi2SetTime: time = {t} is past the stopTime = {stop} given in \
-                         fmi2SetupExperiment; the model is evaluated there as well"
-                    ),
-                );
-                status = fmi2Status::fmi2Warning;
+                self.report(&format!(
+                    "SetTime: time = {t:?} is past the stopTime = {stop:?} given at the start \
+                     of the experiment; the model is evaluated there as well"
+                ));
             }
         }
         if t.to_bits() != self.time.to_bits() {
@@ -315,7 +321,7 @@ impl<M: FmuModel> Instance<M> {
                 self.invalidate();
             }
         }
-        Ok(status)
+        OK
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
@@ -364,28 +370,22 @@ impl<M: FmuModel> Instance<M> {
         OK
     }
 
-    /// After an accepted integrator step: (enter Event Mode, terminate the run, status). A
-    /// sampled model asks for Event Mode when its sample time has come; a negative event
-    /// indicator makes the model warn or end the run.
-    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool, fmi2Status), Problem> {
+    /// After an accepted integrator step: (enter Event Mode, terminate the run). A sampled
+    /// model asks for Event Mode when its sample time has come; a negative event indicator
+    /// makes the model report (in the log) or end the run.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Problem> {
         self.model()?;
         let model = self.model.as_ref().expect("built above");
         let enter = model
             .next_event_time(&self.disc)
             .is_some_and(|t| self.time >= t);
         let checked = self.check_indicators()?;
-        let status = if checked.logged {
-            fmi2Status::fmi2Warning
-        } else {
-            fmi2Status::fmi2OK
-        };
-        Ok((enter, checked.stop, status))
+        Ok((enter, checked.stop))
     }
 
     /// Time events of a sampled model: run the discrete update when the time has come.
     pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> FmiResult {
         *info = fmi2EventInfo::default();
-        let mut status = fmi2Status::fmi2OK;
         let model = self.model()?.clone();
         if let Some(t_next) = model.next_event_time(&self.disc) {
             if self.time >= t_next {
@@ -397,8 +397,7 @@ impl<M: FmuModel> Instance<M> {
                     disc: &before,
                 };
                 if let Some(message) = model.event_update(&at, &mut self.disc)? {
-                    self.log(fmi2Status::fmi2Warning, &message);
-                    status = fmi2Status::fmi2Warning;
+                    self.report(&message);
                 }
                 self.invalidate();
             }
@@ -412,10 +411,7 @@ impl<M: FmuModel> Instance<M> {
         if checked.stop {
             info.terminateSimulation = fmi2True;
         }
-        if checked.logged {
-            status = fmi2Status::fmi2Warning;
-        }
-        Ok(status)
+        OK
     }
 
     /// Exact directional derivatives of derivatives, outputs and states with respect to
@@ -451,14 +447,16 @@ impl<M: FmuModel> Instance<M> {
         for &vr in unknowns {
             let v = lookup::<M>(vr)?;
             match v.access {
-                Access::State(_) | Access::Input(_) => {}
+                // A discrete output is piecewise constant in time: its derivatives are 0.
+                Access::State(_) | Access::Input(_) | Access::Discrete(_) => {}
                 Access::Derivative(_) | Access::Output { .. } | Access::Costly { .. } => {
                     needs_model = true
                 }
                 _ => {
                     return Err(Problem::error(format!(
                         "the directional derivative of {} (value reference {vr}) is not \
-                         available; supported unknowns: states, state derivatives, {}",
+                         available; supported unknowns: states, state derivatives, discrete \
+                         outputs (0), {}",
                         v.name,
                         M::info().exact_output_names().join(", ")
                     )))
@@ -478,6 +476,7 @@ impl<M: FmuModel> Instance<M> {
             let value = match (v.access, &point) {
                 (Access::State(i), _) => self.seed_x[i],
                 (Access::Input(i), _) => self.seed_u[i],
+                (Access::Discrete(_), _) => 0.0,
                 (Access::Derivative(i), Some(p)) => M::dual_derivative(p, i),
                 (Access::Output { exact, .. }, Some(p)) => exact(p).eps,
                 (Access::Costly { exact, .. }, Some(_)) => {
@@ -505,6 +504,12 @@ impl<M: FmuModel> Instance<M> {
             params: self.params,
             model: self.model.clone(),
             cs: self.cs.snapshot(),
+            book: Bookkeeping {
+                warned: self.warned.clone(),
+                warned_past_stop: self.warned_past_stop,
+                holds: self.holds.clone(),
+                inputs_held: self.inputs_held,
+            },
         }
     }
 
@@ -525,6 +530,10 @@ impl<M: FmuModel> Instance<M> {
         self.disc.copy_from_slice(&s.disc);
         self.params = s.params;
         self.model = s.model.clone();
+        self.warned.copy_from_slice(&s.book.warned);
+        self.warned_past_stop = s.book.warned_past_stop;
+        self.holds.copy_from_slice(&s.book.holds);
+        self.inputs_held = s.book.inputs_held;
         self.invalidate();
         // After the invalidation: a restored solver may continue where it was.
         self.cs.restore(&s.cs);

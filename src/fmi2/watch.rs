@@ -45,7 +45,31 @@ pub struct Inputs<'a> {
     pub disc: &'a [f64],
 }
 
+/// What an FMU state keeps of the watch, so that a restored run locates and reports the
+/// same crossings as an uninterrupted one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WatchMemory {
+    pub valid: bool,
+    pub z_prev: Vec<f64>,
+    pub pending_stop: Option<(f64, String)>,
+}
+
 impl Watch {
+    pub fn memory(&self) -> WatchMemory {
+        WatchMemory {
+            valid: self.valid,
+            z_prev: self.z_prev.clone(),
+            pending_stop: self.pending_stop.clone(),
+        }
+    }
+
+    /// Back to a saved memory (of a watch of the same model).
+    pub fn recall(&mut self, m: &WatchMemory) {
+        self.valid = m.valid;
+        self.z_prev.copy_from_slice(&m.z_prev);
+        self.pending_stop.clone_from(&m.pending_stop);
+    }
+
     pub fn new(nx: usize, nu: usize, nz: usize) -> Watch {
         Watch {
             z_prev: vec![0.0; nz],

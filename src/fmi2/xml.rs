@@ -5,7 +5,8 @@
 use super::guid::guid_of_xml;
 use super::instance::LOG_CATEGORIES;
 use crate::fmu::{
-    dependencies, real_text, Access, Causality, Defaults, FmuModel, Initial, Variability,
+    dependencies, deps_of, initial_dependencies, real_text, Access, Causality, Defaults, FmuModel,
+    Initial, Variability,
 };
 use crate::model::ModelError;
 use std::fmt::Write as _;
@@ -53,11 +54,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
     let info = M::info();
     let d = Defaults::<M>::new()?;
     let deps = dependencies::<M>()?;
-    let deps_of = |vr: u32| {
-        deps.iter()
-            .find(|(u, _)| *u == vr)
-            .map(|(_, l)| l.as_slice())
-    };
+    let initial = initial_dependencies::<M>()?;
     let id = info.identifier;
     let mut o = String::with_capacity(64 * 1024);
     o.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -202,7 +199,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
             } => {
                 let _ = write!(o, "      <Enumeration declaredType=\"{t}\"");
             }
-            Access::Integer { .. } => o.push_str("      <Integer"),
+            Access::Integer { .. } | Access::InputsHeld => o.push_str("      <Integer"),
             _ => {
                 let _ = write!(o, "      <Real unit=\"{}\"", xml_escape(v.unit));
                 if let Some(u) = info.units.iter().find(|u| u.name == v.unit) {
@@ -234,8 +231,12 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
         let vr = vr as u32;
         match v.access {
             Access::State(_) => unknown(&mut o, vr, Some(&[(vr, true)])),
-            Access::Output { .. } | Access::Costly { .. } => unknown(&mut o, vr, deps_of(vr)),
+            Access::Output { .. } | Access::Costly { .. } => {
+                unknown(&mut o, vr, deps_of(&deps, vr))
+            }
             Access::Discrete(_) => unknown(&mut o, vr, None),
+            // A count the FMI layer keeps across calls: no function of the current knowns.
+            Access::InputsHeld => unknown(&mut o, vr, Some(&[])),
             _ => {}
         }
     }
@@ -244,7 +245,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
         o.push_str("    <Derivatives>\n");
         for (vr, v) in info.variables.iter().enumerate() {
             if let Access::Derivative(_) = v.access {
-                unknown(&mut o, vr as u32, deps_of(vr as u32));
+                unknown(&mut o, vr as u32, deps_of(&deps, vr as u32));
             }
         }
         o.push_str("    </Derivatives>\n");
@@ -257,7 +258,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
                 Causality::Output | Causality::CalculatedParameter | Causality::Local
             );
         if initial_unknown {
-            unknown(&mut o, vr as u32, None);
+            unknown(&mut o, vr as u32, deps_of(&initial, vr as u32));
         }
     }
     o.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");

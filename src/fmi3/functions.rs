@@ -17,6 +17,7 @@ use crate::fmi2::fmu_state::{Blob, FmuState};
 use crate::fmi2::guard::{out_ref, panic_message, slice, slice_mut, with_instance_in};
 use crate::fmi2::instance::{Category, FmiResult, Instance, Interface, Logger, Problem};
 use crate::fmi2::ops::OK;
+use crate::fmi2::start_file::START_FILE;
 use crate::fmi2::types::{fmi2EventInfo, fmi2Status, fmi2True};
 use crate::fmi2::Mask;
 use crate::fmu::FmuModel;
@@ -133,6 +134,13 @@ unsafe fn instantiate<M: FmuModel>(
         match Instance::<M>::new(name, logger, interface, path) {
             Ok(mut inst) => {
                 inst.early_return_allowed = early_return_allowed;
+                match inst.apply_start_file() {
+                    Ok(0) => {}
+                    Ok(n) => {
+                        inst.log_event(&format!("{n} start values from resources/{START_FILE}"))
+                    }
+                    Err(e) => return fail(&e),
+                }
                 let where_ = inst
                     .resource_path
                     .as_ref()
@@ -932,10 +940,10 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
                 let terminate = out_ref(terminateSimulation, "terminateSimulation")?;
                 *enter = fmi3False;
                 *terminate = fmi3False;
-                let (e, t, status) = inst.completed_integrator_step()?;
+                let (e, t) = inst.completed_integrator_step()?;
                 *enter = e as fmi3Boolean;
                 *terminate = t as fmi3Boolean;
-                Ok(status)
+                OK
             },
         )
     }

@@ -31,7 +31,7 @@ pub fn type_of<M: FmuModel>(v: &Variable<M>) -> Type3 {
             enumeration: Some(_),
             ..
         } => Type3::Enumeration,
-        Access::Integer { .. } => Type3::Int32,
+        Access::Integer { .. } | Access::InputsHeld => Type3::Int32,
         _ => Type3::Float64,
     }
 }

@@ -9,7 +9,8 @@ use crate::fmi2::guid::token_of_xml;
 use crate::fmi2::instance::LOG_CATEGORIES;
 use crate::fmi2::xml::xml_escape;
 use crate::fmu::{
-    dependencies, real_text, Access, Causality, Defaults, FmuModel, Initial, Variability, Variable,
+    dependencies, deps_of, initial_dependencies, real_text, Access, Causality, Defaults, FmuModel,
+    Initial, Variability, Variable,
 };
 use crate::model::ModelError;
 use std::fmt::Write as _;
@@ -29,6 +30,21 @@ fn unknown(out: &mut String, element: &str, vr: u32, deps: Option<&[(u32, bool)]
         }
     }
     out.push_str("/>\n");
+}
+
+/// Knowns by FMI 3.0 value reference: an element of an array is the array (its first
+/// element's value reference), listed once.
+fn fmi3_knowns<M: FmuModel>(deps: &[(u32, bool)]) -> Vec<(u32, bool)> {
+    let mut out: Vec<(u32, bool)> = Vec::new();
+    for &(vr, one) in deps {
+        let vr = array_of::<M>(vr).map_or(vr, |(g, _)| g.first as u32);
+        match out.iter_mut().find(|(k, _)| *k == vr) {
+            Some(e) => e.1 &= one,
+            None => out.push((vr, one)),
+        }
+    }
+    out.sort_by_key(|(vr, _)| *vr);
+    out
 }
 
 /// The capability attributes both interface elements share.
@@ -78,7 +94,7 @@ fn variable<M: FmuModel>(
             enumeration: Some(_),
             ..
         } => "Enumeration",
-        Access::Integer { .. } => "Int32",
+        Access::Integer { .. } | Access::InputsHeld => "Int32",
         _ => "Float64",
     };
     let _ = write!(
@@ -107,7 +123,7 @@ fn variable<M: FmuModel>(
         } => {
             let _ = write!(o, "\n      declaredType=\"{t}\"");
         }
-        Access::Integer { .. } => {}
+        Access::Integer { .. } | Access::InputsHeld => {}
         _ => {
             if !v.unit.is_empty() {
                 let _ = write!(o, "\n      unit=\"{}\"", xml_escape(v.unit));
@@ -154,11 +170,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
     let info = M::info();
     let d = Defaults::<M>::new()?;
     let deps = dependencies::<M>()?;
-    let deps_of = |vr: u32| {
-        deps.iter()
-            .find(|(u, _)| *u == vr)
-            .map(|(_, l)| l.as_slice())
-    };
+    let initial = initial_dependencies::<M>()?;
     let id = info.identifier;
     let mut o = String::with_capacity(64 * 1024);
     o.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -315,9 +327,11 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
         match v.access {
             Access::State(_) => unknown(&mut o, "Output", vr, Some(&[(vr, true)])),
             Access::Output { .. } | Access::Costly { .. } => {
-                unknown(&mut o, "Output", vr, deps_of(vr))
+                unknown(&mut o, "Output", vr, deps_of(&deps, vr))
             }
             Access::Discrete(_) => unknown(&mut o, "Output", vr, None),
+            // A count the FMI layer keeps across calls: no function of the current knowns.
+            Access::InputsHeld => unknown(&mut o, "Output", vr, Some(&[])),
             _ => {}
         }
     }
@@ -327,7 +341,7 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
                 &mut o,
                 "ContinuousStateDerivative",
                 vr as u32,
-                deps_of(vr as u32),
+                deps_of(&deps, vr as u32),
             );
         }
     }
@@ -338,7 +352,8 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
                 Causality::Output | Causality::CalculatedParameter | Causality::Local
             );
         if initial_unknown {
-            unknown(&mut o, "InitialUnknown", vr as u32, None);
+            let deps = deps_of(&initial, vr as u32).map(fmi3_knowns::<M>);
+            unknown(&mut o, "InitialUnknown", vr as u32, deps.as_deref());
         }
     }
     for i in 0..info.event_indicators.len() {

@@ -28,8 +28,8 @@ fn groups<M: FmuModel>() -> [(&'static str, Pick<M>, bool); 7] {
             false,
         ),
         (
-            "Discrete outputs (change only at sample instants)",
-            |v| matches!(v.access, Access::Discrete(_)),
+            "Discrete outputs (change only at sample instants or calls)",
+            |v| matches!(v.access, Access::Discrete(_) | Access::InputsHeld),
             false,
         ),
         (

@@ -60,6 +60,49 @@ macro_rules! table_invalid_inputs {
     };
 }
 
+/// `table_max_steps!(Params, field.path)`: the `max_steps` parameter ([`crate::fmu::Policy`])
+/// of an FMU whose parameters keep it at `field.path` (a `u32`, at least 1).
+#[macro_export]
+macro_rules! table_max_steps {
+    ($params:ty, $($field:ident).+) => {
+        $crate::fmu::Variable::new(
+            $crate::fmu::MAX_STEPS_NAME,
+            "",
+            "Most internal steps (accepted, rejected or discarded trials of the embedded solver, \
+             and time events) one DoStep may take; a step that needs more stops with fmi2Discard \
+             at the last accepted point (fmi2LastSuccessfulTime), naming what made it slow",
+            $crate::fmu::Access::Integer {
+                get: |p: &$params| p.$($field).+ as i32,
+                set: |p: &mut $params, v: i32| {
+                    if v >= 1 {
+                        p.$($field).+ = v as u32;
+                        Ok(())
+                    } else {
+                        Err("must be at least 1".to_string())
+                    }
+                },
+                enumeration: None,
+            },
+        )
+    };
+}
+
+/// `table_inputs_held!()`: the output counting the input values held so far under
+/// `invalid_inputs = hold` (kept by the FMI layer, not the model).
+#[macro_export]
+macro_rules! table_inputs_held {
+    () => {
+        $crate::fmu::Variable::new(
+            $crate::fmu::INPUTS_HELD_NAME,
+            "",
+            "Input values held so far under invalid_inputs = hold (a value that could not be \
+             used, replaced by the input's previous one): a master can watch it for stale \
+             inputs",
+            $crate::fmu::Access::InputsHeld,
+        )
+    };
+}
+
 /// `table_count!(Params, "name", "description", MAX, field.path)`: an integer parameter in
 /// 1 ..= MAX stored as a `usize` at `field.path` (how many entries of a fixed-size array are
 /// used).

@@ -8,10 +8,11 @@ mod table;
 
 pub use self::docs::{documentation_html, variables_markdown};
 pub use self::policy::{
-    InvalidInputs, WithPolicy, INVALID_INPUTS_CODES, INVALID_INPUTS_DESCRIPTION,
-    INVALID_INPUTS_NAME, INVALID_INPUTS_TYPE,
+    InvalidInputs, Policy, WithPolicy, DEFAULT_MAX_STEPS, INPUTS_HELD_NAME, INVALID_INPUTS_CODES,
+    INVALID_INPUTS_DESCRIPTION, INVALID_INPUTS_NAME, INVALID_INPUTS_TYPE, MAX_CONSECUTIVE_HOLDS,
+    MAX_STEPS_NAME,
 };
-pub use self::structure::{dependencies, DependencyTable};
+pub use self::structure::{dependencies, deps_of, initial_dependencies, DependencyTable};
 pub use self::table::{
     real_text, unit, Access, ArrayGroup, At, Causality, DefaultExperiment, Defaults, Enumeration,
     FmuModel, Initial, ModelInfo, Reaction, StructureSample, Unit, Variability, Variable,

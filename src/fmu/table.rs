@@ -44,9 +44,10 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// Refuse physically meaningless inputs (NaN, a temperature <= 0 K, ...), naming one.
     fn check_inputs(u: &[f64]) -> Result<(), ModelError>;
 
-    /// What the FMU does with an input value that the declared range or
-    /// [`FmuModel::check_inputs`] refuses (the `invalid_inputs` parameter of its table).
-    fn invalid_inputs(p: &Self::Params) -> super::InvalidInputs;
+    /// The FMU's own settings in the parameters: what it does with an input value that the
+    /// declared range or [`FmuModel::check_inputs`] refuses (`invalid_inputs`), and the most
+    /// internal steps of one communication step (`max_steps`).
+    fn policy(p: &Self::Params) -> super::Policy;
 
     /// dx/dt at a point. `ModelError::OutOfDomain` asks the integrator for a smaller step.
     fn derivatives(&self, at: &At, dx: &mut [f64]) -> Result<Self::Derived, ModelError>;
@@ -80,6 +81,13 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// as it does for a sampled model.
     fn depends_on_time(&self) -> bool {
         false
+    }
+
+    /// The partial derivatives of the outputs with respect to time alone (states and inputs
+    /// held), for a model whose equations depend on time explicitly: exact, where the model
+    /// knows them. `None` (the default) lets the layer take a central difference in time.
+    fn time_derivative_outputs(&self, _at: &At, _derived: &Self::Derived) -> Option<Self::Outputs> {
+        None
     }
 
     /// The next time event after the discrete states `disc` (a sampled controller), if any.
@@ -162,6 +170,9 @@ pub enum Access<M: FmuModel> {
     },
     /// A parameter computed from the others.
     Calculated(fn(&M) -> f64),
+    /// The FMI layer's count of held input values (an Integer output; see
+    /// [`crate::fmu::MAX_CONSECUTIVE_HOLDS`]).
+    InputsHeld,
 }
 
 impl<M: FmuModel> Clone for Access<M> {
@@ -247,7 +258,8 @@ impl<M: FmuModel> Variable<M> {
             Access::State(_)
             | Access::Output { .. }
             | Access::Costly { .. }
-            | Access::Discrete(_) => Causality::Output,
+            | Access::Discrete(_)
+            | Access::InputsHeld => Causality::Output,
             Access::Derivative(_) => Causality::Local,
             Access::Param { .. } | Access::Integer { .. } => Causality::Parameter,
             Access::Calculated(_) => Causality::CalculatedParameter,
@@ -259,7 +271,7 @@ impl<M: FmuModel> Variable<M> {
             Access::Param { .. } | Access::Integer { .. } | Access::Calculated(_) => {
                 Variability::Fixed
             }
-            Access::Discrete(_) => Variability::Discrete,
+            Access::Discrete(_) | Access::InputsHeld => Variability::Discrete,
             _ => Variability::Continuous,
         }
     }
@@ -275,13 +287,14 @@ impl<M: FmuModel> Variable<M> {
             | Access::Output { .. }
             | Access::Costly { .. }
             | Access::Discrete(_)
-            | Access::Calculated(_) => Some(Initial::Calculated),
+            | Access::Calculated(_)
+            | Access::InputsHeld => Some(Initial::Calculated),
         }
     }
 
     /// Whether the value is an integer (or enumeration) rather than a real.
     pub fn is_integer(&self) -> bool {
-        matches!(self.access, Access::Integer { .. })
+        matches!(self.access, Access::Integer { .. } | Access::InputsHeld)
     }
 
     /// Whether `value` respects the declared bounds.
@@ -477,7 +490,8 @@ impl<M: FmuModel> Defaults<M> {
             | Access::Output { .. }
             | Access::Costly { .. }
             | Access::Discrete(_)
-            | Access::Calculated(_) => None,
+            | Access::Calculated(_)
+            | Access::InputsHeld => None,
         }
     }
 }

@@ -3,9 +3,11 @@
 //! their rates (its outputs `L1_A`, `L1_A_dot`, ...) and its forward speed; the heater returns
 //! the SMA temperatures the robot takes as inputs.
 use crate::fmu::{unit, Access, At, DefaultExperiment, Enumeration, FmuModel, ModelInfo};
-use crate::fmu::{InvalidInputs, StructureSample, Unit, Variable, WithPolicy, INVALID_INPUTS_TYPE};
+use crate::fmu::{Policy, StructureSample, Unit, Variable, WithPolicy, INVALID_INPUTS_TYPE};
 use crate::heater::{Heater, HeaterInputs, HeaterOutputs, HeaterParams, Wiring, NX};
-use crate::model::params_check::{all_finite, temperature_input};
+use crate::model::params_check::{
+    all_finite, ambient_input, POSITIVE, T_AMB_MAX, T_AMB_MIN, T_SMA_MAX, T_SMA_MIN,
+};
 use crate::model::ModelError;
 use num_dual::Dual64;
 
@@ -53,7 +55,8 @@ pub type FmuParams = WithPolicy<HeaterParams>;
 
 macro_rules! param {
     ($name:literal, $unit:literal, $desc:literal, $($field:ident).+) => {
-        $crate::table_param!(FmuParams, $name, $unit, $desc, model.$($field).+).min(0.0)
+        // > 0 unless the table says `.min(0.0)` (HeaterParams::validate).
+        $crate::table_param!(FmuParams, $name, $unit, $desc, model.$($field).+).min(POSITIVE)
     };
 }
 
@@ -106,6 +109,17 @@ pub static ENUMERATIONS: &[Enumeration] = &[
     INVALID_INPUTS_TYPE,
 ];
 
+/// The largest heater current an input takes [A]: eight times the 12 A of the project's
+/// closing pulses.
+pub const I_MAX: f64 = 100.0;
+/// The fastest forward speed an input takes [m/s] (the robot's speed set-point bound).
+pub const V_MAX: f64 = crate::robot_fmu::variables::V_MAX;
+/// The longest SMA spring an input takes [m] (the robot's bound on L1_0).
+pub const L1_MAX: f64 = 1.0;
+/// The fastest rate of a spring length an input takes [m/s]; the paper's forced runs stay
+/// below 3 m/s.
+pub const L1_DOT_MAX: f64 = 100.0;
+
 /// All variables; the value reference of a variable is its position in this table.
 pub static VARIABLES: &[V] = &[
     input(
@@ -113,46 +127,60 @@ pub static VARIABLES: &[V] = &[
         0,
         "A",
         "Heater current of the SMA springs of wheel A (left)",
-    ),
+    )
+    .min(-I_MAX)
+    .max(I_MAX),
     input(
         "I_B",
         1,
         "A",
         "Heater current of the SMA springs of wheel B (right)",
-    ),
-    input("T_amb", 2, "K", "Ambient air temperature").min(0.0),
+    )
+    .min(-I_MAX)
+    .max(I_MAX),
+    input("T_amb", 2, "K", "Ambient air temperature")
+        .min(T_AMB_MIN)
+        .max(T_AMB_MAX),
     input(
         "v",
         3,
         "m/s",
         "Forward speed of the robot (forced convection; 0 is still air)",
-    ),
+    )
+    .min(-V_MAX)
+    .max(V_MAX),
     input(
         "L1_A",
         4,
         "m",
         "Length of the SMA springs of wheel A (the robot's output L1_A)",
     )
-    .min(0.0),
+    .min(0.0)
+    .max(L1_MAX),
     input(
         "L1_B",
         5,
         "m",
         "Length of the SMA springs of wheel B (the robot's output L1_B)",
     )
-    .min(0.0),
+    .min(0.0)
+    .max(L1_MAX),
     input(
         "L1_A_dot",
         6,
         "m/s",
         "Rate of the length of the SMA springs of wheel A (the robot's output L1_A_dot)",
-    ),
+    )
+    .min(-L1_DOT_MAX)
+    .max(L1_DOT_MAX),
     input(
         "L1_B_dot",
         7,
         "m/s",
         "Rate of the length of the SMA springs of wheel B (the robot's output L1_B_dot)",
-    ),
+    )
+    .min(-L1_DOT_MAX)
+    .max(L1_DOT_MAX),
     V::new(
         "T_A",
         "K",
@@ -308,7 +336,8 @@ pub static VARIABLES: &[V] = &[
         "1",
         "Air speed across the wires per unit forward speed of the robot",
         air_speed_factor
-    ),
+    )
+    .min(0.0),
     param!(
         "c1",
         "Pa/K",
@@ -332,7 +361,9 @@ pub static VARIABLES: &[V] = &[
         "K",
         "Martensite temperature of the SMA (as the robot's)",
         spring.t_m
-    ),
+    )
+    .min(T_SMA_MIN)
+    .max(T_SMA_MAX),
     param!("d_S", "m", "Wire diameter of an SMA spring", spring.d_s),
     param!("D_S", "m", "Coil diameter of an SMA spring", spring.big_d_s),
     param!(
@@ -373,7 +404,9 @@ pub static VARIABLES: &[V] = &[
         Access::Calculated(|f: &HeaterFmu| f.heater.t_austenite()),
     ),
     // Appended last, so earlier value references stay.
-    crate::table_invalid_inputs!(FmuParams, invalid_inputs),
+    crate::table_invalid_inputs!(FmuParams, policy.invalid_inputs),
+    crate::table_max_steps!(FmuParams, policy.max_steps),
+    crate::table_inputs_held!(),
 ];
 
 include!(concat!(env!("OUT_DIR"), "/guid_SmaHeater.rs"));
@@ -428,8 +461,8 @@ impl FmuModel for HeaterFmu {
         })
     }
 
-    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
-        p.invalid_inputs
+    fn policy(p: &FmuParams) -> Policy {
+        p.policy
     }
 
     fn start_state(&self, x: &mut [f64]) -> Result<(), ModelError> {
@@ -450,7 +483,7 @@ impl FmuModel for HeaterFmu {
             "I_A", "I_B", "T_amb", "v", "L1_A", "L1_B", "L1_A_dot", "L1_B_dot",
         ];
         all_finite(NAMES.into_iter().zip(u.iter().copied()))?;
-        temperature_input("T_amb", u[2])
+        ambient_input("T_amb", u[2])
     }
 
     fn derivatives(&self, at: &At, dx: &mut [f64]) -> Result<HeaterOutputs, ModelError> {

@@ -240,8 +240,10 @@ impl Dop853 {
                     let fac = step_factor(err, true);
                     let fac = if just_rejected { fac.min(1.0) } else { fac };
                     // Keep the controller's step, not one clipped to the output grid.
+                    // A proposal never beyond h_max: at rest (no error) it grows fivefold per
+                    // step and would overflow after some 440 restarts.
                     if !last || h * fac > self.h {
-                        self.h = h * fac;
+                        self.h = (h * fac).min(o.h_max);
                     }
                     return Ok(());
                 }

@@ -70,6 +70,13 @@ pub struct Stats {
     pub discarded: usize,
 }
 
+impl Stats {
+    /// Every trial step: accepted, rejected by the error control, or refused by the system.
+    pub fn trials(&self) -> usize {
+        self.accepted + self.rejected + self.discarded
+    }
+}
+
 #[derive(Debug, Clone)]
 pub enum Failure {
     StepSizeUnderflow {
@@ -291,8 +298,10 @@ impl Dopri5 {
                     };
                     let fac = if just_rejected { fac.min(1.0) } else { fac };
                     // Keep the controller's step, not one clipped to the output grid.
+                    // A proposal never beyond h_max: at rest (no error) it grows fivefold per
+                    // step and would overflow after some 440 restarts.
                     if !last || h * fac > self.h {
-                        self.h = h * fac;
+                        self.h = (h * fac).min(o.h_max);
                     }
                     return Ok(());
                 }

@@ -1,5 +1,6 @@
-//! One FMU instance behind safe calls: every status above fmi2Warning becomes a
-//! [`CallError`] naming the call; the instance is freed on drop.
+//! One FMU instance behind safe calls: every status above fmi2Warning (in strict mode: every
+//! status other than fmi2OK) becomes a [`CallError`] naming the call; the instance is freed
+//! on drop.
 //!
 //! The logger. FMI 2.0's logger is a C variadic function, which stable Rust cannot define.
 //! The master passes a six-argument function instead: on x86_64 System V and AAPCS64 Linux
@@ -11,11 +12,12 @@
 //! targets only the format is printed.
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 
-use super::api::{status_name, Api, Component, Status, DISCARD, WARNING};
+use super::api::{status_name, Api, Component, Status, DISCARD, OK, WARNING};
 use super::description::{ModelDescription, VarType};
 use crate::fmi2::types::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2EventInfo};
 
-/// A call that returned worse than fmi2Warning (or a function the binary lacks).
+/// A call that returned worse than fmi2Warning, or anything but fmi2OK in strict mode (or a
+/// function the binary lacks).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CallError {
     pub call: &'static str,
@@ -79,6 +81,8 @@ pub struct Log {
     messages: std::cell::RefCell<Vec<(Status, String)>>,
     /// Messages of fmi2Warning and worse so far, and the latest of them.
     count: std::cell::Cell<usize>,
+    /// Messages logged with the status fmi2Warning (reports of a normal run).
+    warned: std::cell::Cell<usize>,
     last: std::cell::RefCell<String>,
 }
 
@@ -120,6 +124,9 @@ unsafe extern "C" fn logger(
         text(category),
         msg
     );
+    if status == WARNING {
+        log.warned.set(log.warned.get() + 1);
+    }
     if status >= WARNING {
         log.count.set(log.count.get() + 1);
         if let Ok(mut last) = log.last.try_borrow_mut() {
@@ -173,8 +180,8 @@ pub struct Instance<'a> {
     c: Component,
     pub name: String,
     pub interface: Interface,
-    /// Calls that returned fmi2Warning.
-    warnings: std::cell::Cell<usize>,
+    /// Any status other than fmi2OK is an error.
+    strict: bool,
     _callbacks: Box<fmi2CallbackFunctions>,
     log: Box<Log>,
 }
@@ -186,12 +193,9 @@ macro_rules! call {
         // SAFETY: the instance is live; the arguments follow the standard's contract
         // (pointers valid for the lengths passed).
         let st = unsafe { f($self.c $(, $arg)*) };
-        if !(0..=WARNING).contains(&st) {
+        if !(0..=WARNING).contains(&st) || ($self.strict && st != OK) {
             Err($self.error($name, st, logged))
         } else {
-            if st == WARNING {
-                $self.warnings.set($self.warnings.get() + 1);
-            }
             Ok(())
         }
     }};
@@ -200,7 +204,7 @@ macro_rules! call {
 impl<'a> Instance<'a> {
     /// fmi2Instantiate. `resources` is the file URI of the unpacked `resources/` folder.
     /// The FMU logs (loggingOn); warnings and errors are printed, other messages only when
-    /// `verbose`.
+    /// `verbose`; `strict` makes every status other than fmi2OK an error.
     pub fn new(
         api: &'a Api,
         md: &'a ModelDescription,
@@ -208,6 +212,7 @@ impl<'a> Instance<'a> {
         interface: Interface,
         resources: Option<&CStr>,
         verbose: bool,
+        strict: bool,
     ) -> Result<Instance<'a>, String> {
         match interface {
             Interface::ModelExchange if md.model_exchange.is_none() => {
@@ -227,6 +232,7 @@ impl<'a> Instance<'a> {
             verbose,
             messages: Default::default(),
             count: Default::default(),
+            warned: Default::default(),
             last: Default::default(),
         });
         let cb = callbacks(&log);
@@ -255,15 +261,16 @@ impl<'a> Instance<'a> {
             c,
             name: name.into(),
             interface,
-            warnings: std::cell::Cell::new(0),
+            strict,
             _callbacks: cb,
             log,
         })
     }
 
-    /// How many calls returned fmi2Warning so far.
+    /// How many messages the FMU logged with the status fmi2Warning so far (its reports:
+    /// a lift-off, a held input, a controller fault).
     pub fn warnings(&self) -> usize {
-        self.warnings.get()
+        self.log.warned.get()
     }
 
     /// The error of `call`, with the FMU's latest message if it logged one during the call
@@ -397,7 +404,7 @@ impl<'a> Instance<'a> {
             if value.fract() == 0.0 && value.abs() <= i32::MAX as f64 {
                 Ok(value as i32)
             } else {
-                Err(format!("{name} = {value}: {name} takes a whole number"))
+                Err(format!("{name} = {value:?}: {name} takes a whole number"))
             }
         };
         let r = match v.var_type {
@@ -406,9 +413,9 @@ impl<'a> Instance<'a> {
             VarType::Boolean if value == 0.0 || value == 1.0 => {
                 self.set_boolean(&[v.vr], &[value as i32])
             }
-            _ => return Err(format!("{name} = {value}: {name} is {:?}", v.var_type)),
+            _ => return Err(format!("{name} = {value:?}: {name} is {:?}", v.var_type)),
         };
-        r.map_err(|e| format!("{name} = {value}: {e}"))
+        r.map_err(|e| format!("{name} = {value:?}: {e}"))
     }
 
     /// Read a Real, Integer, Enumeration or Boolean variable by name as a number.

@@ -36,6 +36,9 @@ pub struct Fmu {
     resources: CString,
     me: Option<Library>,
     cs: Option<Library>,
+    /// Every status other than fmi2OK from a call of its instances is an error (as fmusim
+    /// and OMSimulator treat it), not only those worse than fmi2Warning.
+    pub strict: bool,
 }
 
 // A loaded library and C function pointers are usable from any thread; every instance made
@@ -152,6 +155,7 @@ impl Fmu {
             resources,
             me,
             cs,
+            strict: false,
         })
     }
 
@@ -171,7 +175,8 @@ impl Fmu {
     }
 
     /// fmi2Instantiate; the FMU's warnings and errors are printed (everything it logs
-    /// when the environment variable `ORIGAMI_FMU_LOG` is set).
+    /// when the environment variable `ORIGAMI_FMU_LOG` is set); with [`Fmu::strict`] any
+    /// status other than fmi2OK is an error.
     pub fn instantiate(&self, name: &str, interface: Interface) -> Result<Instance<'_>, String> {
         Instance::new(
             self.api(interface)?,
@@ -180,6 +185,7 @@ impl Fmu {
             interface,
             Some(&self.resources),
             std::env::var_os("ORIGAMI_FMU_LOG").is_some(),
+            self.strict,
         )
     }
 }

@@ -37,15 +37,15 @@ impl fmt::Display for ModelError {
                 name,
                 value,
                 reason,
-            } => write!(f, "parameter {name} = {value} is invalid: {reason}"),
+            } => write!(f, "parameter {name} = {value:?} is invalid: {reason}"),
             ModelError::NonFinite { name, value } => {
-                write!(f, "variable {name} = {value} is not a finite number")
+                write!(f, "variable {name} = {value:?} is not a finite number")
             }
             ModelError::InvalidInput {
                 name,
                 value,
                 reason,
-            } => write!(f, "input {name} = {value} is invalid: {reason}"),
+            } => write!(f, "input {name} = {value:?} is invalid: {reason}"),
             ModelError::OutOfDomain {
                 name,
                 value,
@@ -53,11 +53,11 @@ impl fmt::Display for ModelError {
                 max,
             } => write!(
                 f,
-                "{name} = {value} is not strictly inside the open range ({min}, {max}) where the model is defined"
+                "{name} = {value:?} is not strictly inside the open range ({min:?}, {max:?}) where the model is defined"
             ),
             ModelError::ServoSingular { value } => write!(
                 f,
-                "the speed servo lost control authority (effectiveness {value})"
+                "the speed servo lost control authority (effectiveness {value:?})"
             ),
         }
     }

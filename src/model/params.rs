@@ -208,6 +208,7 @@ impl RobotParams {
         non_negative("r", c.r)?;
         positive("lambda", c.lambda)?;
         if c.lambda >= std::f64::consts::FRAC_PI_2 {
+            // The table declares max = the double just below pi/2.
             return Err(ModelError::InvalidParameter {
                 name: "lambda",
                 value: c.lambda,

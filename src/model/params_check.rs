@@ -57,15 +57,59 @@ pub fn all_finite(named: impl IntoIterator<Item = (&'static str, Real)>) -> Resu
     Ok(())
 }
 
-/// An absolute temperature input, > 0 K (an XML can only declare the inclusive `min="0"`).
-pub fn temperature_input(name: &'static str, value: Real) -> Result<(), ModelError> {
-    if value > 0.0 {
+/// "> 0" as the inclusive `min` a model description can declare: the smallest positive
+/// normal number (a parameter checked with [`positive`] declares it; smaller values,
+/// subnormals among them, are refused where the value is set).
+pub const POSITIVE: Real = f64::MIN_POSITIVE;
+
+/// The SMA temperatures the models take [K]. The Falk law describes the transformation near
+/// T_M..T_A (291..326 K); 200 K (-73 degC) and 500 K (227 degC, well below the 400-500 degC
+/// at which NiTi springs lose their shape setting) bound it generously. Declared as the
+/// `min`/`max` of every SMA temperature input and parameter.
+pub const T_SMA_MIN: Real = 200.0;
+pub const T_SMA_MAX: Real = 500.0;
+
+/// The ambient air temperatures the models take [K]: -73 degC .. 77 degC.
+pub const T_AMB_MIN: Real = 200.0;
+pub const T_AMB_MAX: Real = 350.0;
+
+/// `value` inside `[lo, hi]`, or the error naming the input and the range.
+fn input_in(
+    name: &'static str,
+    value: Real,
+    lo: Real,
+    hi: Real,
+    reason: &'static str,
+) -> Result<(), ModelError> {
+    if (lo..=hi).contains(&value) {
         Ok(())
     } else {
         Err(ModelError::InvalidInput {
             name,
             value,
-            reason: "an absolute temperature must be > 0 K",
+            reason,
         })
     }
+}
+
+/// An SMA temperature input, in [`T_SMA_MIN`, `T_SMA_MAX`].
+pub fn temperature_input(name: &'static str, value: Real) -> Result<(), ModelError> {
+    input_in(
+        name,
+        value,
+        T_SMA_MIN,
+        T_SMA_MAX,
+        "an SMA temperature must lie in 200 .. 500 K, where the Falk law is used",
+    )
+}
+
+/// An ambient temperature input, in [`T_AMB_MIN`, `T_AMB_MAX`].
+pub fn ambient_input(name: &'static str, value: Real) -> Result<(), ModelError> {
+    input_in(
+        name,
+        value,
+        T_AMB_MIN,
+        T_AMB_MAX,
+        "an ambient air temperature must lie in 200 .. 350 K",
+    )
 }

@@ -2,9 +2,7 @@
 //! [`crate::model`], with the one variable table in [`variables`].
 pub mod variables;
 
-use crate::fmu::{
-    At, DefaultExperiment, FmuModel, InvalidInputs, ModelInfo, Reaction, StructureSample,
-};
+use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, Policy, Reaction, StructureSample};
 use crate::model::params_check::temperature_input;
 use crate::model::{
     idx, ContactForces, Derived, Inputs, Lagrange8, ModelError, Outputs, Real, Robot, RobotParams,
@@ -46,7 +44,8 @@ impl LiftOff {
 pub struct FmuParams {
     pub physics: RobotParams,
     pub lift_off: LiftOff,
-    pub invalid_inputs: InvalidInputs,
+    /// `invalid_inputs` and `max_steps`.
+    pub policy: Policy,
     /// The built-in soil force on both wheels, added to the inputs F_A, F_B (off by default).
     pub forcing: SoilForcing,
 }
@@ -56,7 +55,7 @@ impl Default for FmuParams {
         FmuParams {
             physics: RobotParams::default(),
             lift_off: LiftOff::default(),
-            invalid_inputs: InvalidInputs::default(),
+            policy: Policy::default(),
             forcing: BUILT_IN_FORCING_OFF,
         }
     }
@@ -373,8 +372,8 @@ impl FmuModel for RobotFmu {
         }
     }
 
-    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
-        p.invalid_inputs
+    fn policy(p: &FmuParams) -> Policy {
+        p.policy
     }
 
     /// With the built-in soil force the equations depend on time.
@@ -459,16 +458,42 @@ impl FmuModel for RobotFmu {
         }
     }
 
+    /// `contact_ok` is 0 or 1: it depends on what the normal forces depend on, through a
+    /// discontinuity the sampled Jacobian cannot see.
+    fn declared_dependencies() -> &'static [(&'static str, &'static [&'static str])] {
+        &[(
+            "contact_ok",
+            &[
+                "T_A", "T_B", "tau_A", "tau_B", "F_A", "F_B", "v_ref", "R_A", "R_B", "v",
+                "Phi_dot", "R_A_dot", "R_B_dot",
+            ],
+        )]
+    }
+
     fn structure_samples() -> Result<Vec<StructureSample<Self>>, ModelError> {
         use crate::model::DriveMode;
         let mut out = Vec::new();
-        for (mode, seed) in [(DriveMode::Torque, 11u64), (DriveMode::Speed, 23u64)] {
+        // Both drive modes, and the speed mode with the built-in soil force on (the
+        // parameters of a forcing that is off change nothing; initial_dependencies probes
+        // them here).
+        let forced = SoilForcing {
+            delta1: 10.0,
+            delta2: [1.0, 0.5],
+            rho: 0.3,
+            ..BUILT_IN_FORCING_OFF
+        };
+        for (mode, seed, forcing) in [
+            (DriveMode::Torque, 11u64, BUILT_IN_FORCING_OFF),
+            (DriveMode::Speed, 23u64, BUILT_IN_FORCING_OFF),
+            (DriveMode::Speed, 37u64, forced),
+        ] {
             let physics = RobotParams {
                 drive_mode: mode,
                 ..RobotParams::default()
             };
             let params = FmuParams {
                 physics,
+                forcing,
                 ..FmuParams::default()
             };
             let robot = Robot::new(physics)?;

@@ -5,6 +5,7 @@
 //! [`crate::model::RobotParams::default`], [`Robot::default_state`] and [`Inputs::default`].
 use super::{contact_dual, DualPoint, FmuParams, LiftOff, RobotFmu};
 use crate::fmu::{unit, Access, Enumeration, Unit, Variable, INVALID_INPUTS_TYPE};
+use crate::model::params_check::{POSITIVE, T_SMA_MAX, T_SMA_MIN};
 use crate::model::{idx, DriveMode, Outputs, Real, Robot};
 
 type V = Variable<RobotFmu>;
@@ -125,8 +126,9 @@ macro_rules! costly {
 
 macro_rules! param {
     ($name:literal, $unit:literal, $desc:literal, $($field:ident).+) => {
-        // Every parameter of the robot is a length, mass, modulus, coefficient or count.
-        $crate::table_param!(FmuParams, $name, $unit, $desc, physics.$($field).+).min(0.0)
+        // Every parameter of the robot is a length, mass, modulus, coefficient or count: > 0
+        // unless the table says `.min(0.0)` (RobotParams::validate).
+        $crate::table_param!(FmuParams, $name, $unit, $desc, physics.$($field).+).min(POSITIVE)
     };
 }
 
@@ -144,6 +146,19 @@ macro_rules! calculated {
     };
 }
 
+/// The largest motor torque an input takes [N.m]: 7000 times the 0.0141 N.m of the paper's
+/// cruise (Sec. 5).
+pub const TAU_MAX: Real = 100.0;
+/// The largest soil force an input takes [N]: 1000 times the paper's 10 N forcing.
+pub const F_MAX: Real = 1e4;
+/// The fastest speed set-point [m/s]: 50 times the paper's 2 m/s.
+pub const V_MAX: Real = 100.0;
+/// The shortest time constant of the speed servo [s]; shorter ones make the equations stiffer
+/// than an explicit solver can follow at any useful cost.
+pub const T_V_MIN: Real = 1e-3;
+/// The largest sector angle of the waterbomb cell [rad]: the double just below pi/2.
+pub const LAMBDA_MAX: Real = 1.5707963267948963;
+
 /// All variables; the value reference of a variable is its position in this table.
 pub static VARIABLES: &[V] = &[
     // Inputs (start values from Inputs::default()).
@@ -153,44 +168,46 @@ pub static VARIABLES: &[V] = &[
         "K",
         "Temperature of the SMA springs of wheel A (left)",
     )
-    .min(0.0),
+    .min(T_SMA_MIN)
+    .max(T_SMA_MAX),
     input(
         "T_B",
         1,
         "K",
         "Temperature of the SMA springs of wheel B (right)",
     )
-    .min(0.0),
+    .min(T_SMA_MIN)
+    .max(T_SMA_MAX),
     input(
         "tau_A",
         2,
         "N.m",
         "Motor torque on wheel A (used in torque drive mode)",
-    ),
+    ).min(-TAU_MAX).max(TAU_MAX),
     input(
         "tau_B",
         3,
         "N.m",
         "Motor torque on wheel B (used in torque drive mode)",
-    ),
+    ).min(-TAU_MAX).max(TAU_MAX),
     input(
         "F_A",
         4,
         "N",
         "Soil force on the radius coordinate of wheel A (positive opens the wheel)",
-    ),
+    ).min(-F_MAX).max(F_MAX),
     input(
         "F_B",
         5,
         "N",
         "Soil force on the radius coordinate of wheel B (positive opens the wheel)",
-    ),
+    ).min(-F_MAX).max(F_MAX),
     input(
         "v_ref",
         6,
         "m/s",
         "Forward-speed setpoint of the speed servo (used in speed drive mode)",
-    ),
+    ).min(-V_MAX).max(V_MAX),
     // Continuous states (start values from Robot::default_state()).
     state(
         "x",
@@ -411,13 +428,13 @@ pub static VARIABLES: &[V] = &[
             enumeration: Some("DriveMode"),
         },
     ),
-    param!("xi", "N.s/m", "Origami (radial) viscous damping", xi),
+    param!("xi", "N.s/m", "Origami (radial) viscous damping", xi).min(0.0),
     param!(
         "xi_w",
         "N.m.s/rad",
         "Wheel rolling-resistance coefficient",
         xi_w
-    ),
+    ).min(0.0),
     param!("m_G", "kg", "Chassis mass", chassis.m_g),
     param!(
         "m_W",
@@ -425,13 +442,13 @@ pub static VARIABLES: &[V] = &[
         "Mass of one wheel including its two end plates",
         wheel.m_w
     ),
-    param!("M", "kg", "Mass of one acrylic end plate", wheel.m_plate),
+    param!("M", "kg", "Mass of one acrylic end plate", wheel.m_plate).min(0.0),
     param!(
         "r_plate",
         "m",
         "Radius of an end plate (a uniform disc)",
         wheel.r_plate
-    ),
+    ).min(0.0),
     param!(
         "d",
         "m",
@@ -443,21 +460,21 @@ pub static VARIABLES: &[V] = &[
         "m",
         "Chassis box length along the driving direction",
         chassis.lx
-    ),
+    ).min(0.0),
     param!(
         "chassis_ly",
         "m",
         "Chassis box length along the axle",
         chassis.ly
-    ),
-    param!("chassis_lz", "m", "Chassis box height", chassis.lz),
-    param!("g", "m/s2", "Gravitational acceleration", g),
+    ).min(0.0),
+    param!("chassis_lz", "m", "Chassis box height", chassis.lz).min(0.0),
+    param!("g", "m/s2", "Gravitational acceleration", g).min(0.0),
     param!(
         "T_v",
         "s",
         "Time constant of the speed servo (speed drive mode only)",
         t_v
-    ),
+    ).min(T_V_MIN),
     param!(
         "c1",
         "Pa/K",
@@ -476,7 +493,7 @@ pub static VARIABLES: &[V] = &[
         "Falk coefficient c3 of the SMA springs (Eq. 27)",
         sma.c3
     ),
-    param!("T_M", "K", "Martensite temperature of the SMA", sma.t_m),
+    param!("T_M", "K", "Martensite temperature of the SMA", sma.t_m).min(T_SMA_MIN).max(T_SMA_MAX),
     param!("d_S", "m", "Wire diameter of an SMA spring", sma.d_s),
     param!("D_S", "m", "Coil diameter of an SMA spring", sma.big_d_s),
     param!(
@@ -490,7 +507,7 @@ pub static VARIABLES: &[V] = &[
         "1",
         "Number of SMA springs around each wheel",
         sma.count
-    ),
+    ).min(0.0),
     param!(
         "L1_0",
         "m",
@@ -533,14 +550,15 @@ pub static VARIABLES: &[V] = &[
         "m",
         "End radius r of the waterbomb cell (Eq. 2)",
         cell.r
-    ),
+    ).min(0.0),
     param!(
         "lambda",
         "rad",
         "Sector angle lambda of the waterbomb cell (Eq. 6)",
         cell.lambda
     )
-    .max(std::f64::consts::FRAC_PI_2),
+    // lambda < pi/2: the largest double below it.
+    .max(LAMBDA_MAX),
     // Calculated parameters.
     calculated!("m_t", "kg", "Total mass m_G + 2 m_W", |r| r.m_t()),
     calculated!(
@@ -611,7 +629,7 @@ pub static VARIABLES: &[V] = &[
             enumeration: Some("LiftOff"),
         },
     ),
-    crate::table_invalid_inputs!(FmuParams, invalid_inputs),
+    crate::table_invalid_inputs!(FmuParams, policy.invalid_inputs),
     // The built-in soil force (Sec. 5 of the paper), appended last.
     crate::table_param!(
         FmuParams,
@@ -676,4 +694,7 @@ pub static VARIABLES: &[V] = &[
          built-in soil force",
         |o| o.f_b
     ),
+    // The FMU's bound on the work of a step and its count of held inputs, appended last.
+    crate::table_max_steps!(FmuParams, policy.max_steps),
+    crate::table_inputs_held!(),
 ];

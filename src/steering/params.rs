@@ -274,7 +274,7 @@ impl SteeringParams {
         non_negative("t_yaw", self.t_yaw)?;
         non_negative("t_brake", self.t_brake)?;
         non_negative("t_release_min", self.t_release_min)?;
-        non_negative("t_sync", self.t_sync)?;
+        non_negative("T_sync", self.t_sync)?;
         positive("heat_rate", self.heat_rate)?;
         positive("tau_cool", self.tau_cool)?;
         positive("T_amb", self.t_amb)?;

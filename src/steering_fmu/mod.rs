@@ -6,7 +6,7 @@
 mod variables;
 
 use crate::fmu::WithPolicy;
-use crate::fmu::{At, DefaultExperiment, FmuModel, InvalidInputs, ModelInfo, StructureSample};
+use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, Policy, StructureSample};
 use crate::model::params_check::{all_finite, temperature_input};
 use crate::model::ModelError;
 use crate::steering::{
@@ -239,8 +239,8 @@ impl FmuModel for SteeringFmu {
         })
     }
 
-    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
-        p.invalid_inputs
+    fn policy(p: &FmuParams) -> Policy {
+        p.policy
     }
 
     fn start_state(&self, _x: &mut [f64]) -> Result<(), ModelError> {

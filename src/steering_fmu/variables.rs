@@ -1,6 +1,7 @@
 //! The one variable table of the steering controller FMU.
 use super::{disc, FmuParams, SteeringFmu};
 use crate::fmu::{unit, Access, ArrayGroup, Enumeration, Unit, Variable, INVALID_INPUTS_TYPE};
+use crate::model::params_check::{POSITIVE, T_AMB_MAX, T_AMB_MIN, T_SMA_MAX, T_SMA_MIN};
 use crate::model::Real;
 use crate::steering::N_WP_MAX;
 
@@ -57,7 +58,8 @@ const fn held(name: &'static str, i: usize, unit: &'static str, description: &'s
 
 macro_rules! param {
     ($name:literal, $unit:literal, $desc:literal, $($field:ident).+) => {
-        $crate::table_param!(FmuParams, $name, $unit, $desc, model.$($field).+).min(0.0)
+        // > 0 unless the table says `.min(0.0)` (SteeringParams::validate).
+        $crate::table_param!(FmuParams, $name, $unit, $desc, model.$($field).+).min(POSITIVE)
     };
 }
 
@@ -92,14 +94,28 @@ macro_rules! with_waypoints {
     };
 }
 
+/// The largest temperature difference a margin or trim takes [K]: the span of the SMA
+/// temperatures the models take.
+pub const T_SPAN: Real = T_SMA_MAX - T_SMA_MIN;
+/// The shortest sample period [s]: a thousand samples per simulated second, 50 times the
+/// default rate; shorter periods make every communication step a long run of time events.
+pub const T_S_MIN: Real = 1e-3;
+/// The longest sample period [s]: the SMA temperatures change by several kelvin per second
+/// while a wheel is heated, so a slower controller cannot hold a set point.
+pub const T_S_MAX: Real = 1.0;
+
 /// All variables; the value reference of a variable is its position in this table.
 pub static VARIABLES: &[V] = with_waypoints!([
 
     input("x_G", 0, "m", "x position of the robot's axle midpoint G"),
     input("y_G", 1, "m", "y position of the robot's axle midpoint G"),
     input("Phi", 2, "rad", "Heading of the robot (counter-clockwise, unwrapped)"),
-    input("T_A", 3, "K", "SMA temperature of wheel A (left)").min(0.0),
-    input("T_B", 4, "K", "SMA temperature of wheel B (right)").min(0.0),
+    input("T_A", 3, "K", "SMA temperature of wheel A (left)")
+        .min(T_SMA_MIN)
+        .max(T_SMA_MAX),
+    input("T_B", 4, "K", "SMA temperature of wheel B (right)")
+        .min(T_SMA_MIN)
+        .max(T_SMA_MAX),
     held("I_A", disc::I_A, "A", "Heater current of wheel A (held between samples)"),
     held("I_B", disc::I_B, "A", "Heater current of wheel B (held between samples)"),
     held(
@@ -158,7 +174,7 @@ pub static VARIABLES: &[V] = with_waypoints!([
         "Heading error predicted from the yaw rate (what the turn decision uses)",
     ),
     held("yaw_rate", disc::YAW_RATE, "rad/s", "Filtered yaw rate"),
-    param!("T_s", "s", "Sample period", t_s),
+    param!("T_s", "s", "Sample period", t_s).max(T_S_MAX).min(T_S_MIN),
     crate::table_count!(
         FmuParams,
         "n_wp",
@@ -173,61 +189,61 @@ pub static VARIABLES: &[V] = with_waypoints!([
         "A waypoint behind the robot within this distance counts as passed",
         r_pass
     ),
-    param!("t_lead", "s", "Extra lead of the switch to the next waypoint", t_lead),
-    param!("lookahead", "m", "Look-ahead distance along the segment", lookahead),
-    param!("I_max", "A", "Current limit of each heater", i_max),
+    param!("t_lead", "s", "Extra lead of the switch to the next waypoint", t_lead).min(0.0),
+    param!("lookahead", "m", "Look-ahead distance along the segment", lookahead).min(0.0),
+    param!("I_max", "A", "Current limit of each heater", i_max).min(0.0),
     param!(
         "T_max",
         "K",
         "Highest SMA temperature ever allowed (overheating degrades NiTi)",
         t_max
-    ),
+    ).min(T_SMA_MIN).max(T_SMA_MAX),
     param!(
         "T_guard",
         "K",
         "The current is cut when T >= T_max - T_guard",
         t_guard
-    ),
-    param!("T_close", "K", "Temperature above which an open wheel snaps closed", t_close),
-    param!("T_open", "K", "Temperature below which a closed wheel reopens", t_open),
+    ).max(T_SPAN).min(0.0),
+    param!("T_close", "K", "Temperature above which an open wheel snaps closed", t_close).min(T_SMA_MIN).max(T_SMA_MAX),
+    param!("T_open", "K", "Temperature below which a closed wheel reopens", t_open).min(T_SMA_MIN).max(T_SMA_MAX),
     param!(
         "T_confirm",
         "K",
         "Margin past T_close / T_open that confirms a phase change",
         t_confirm
-    ),
-    param!("T_heat", "K", "Set point while closing a wheel", t_heat),
-    param!("T_hold", "K", "Set point holding a closed wheel", t_hold),
-    param!("T_ready", "K", "Set point holding an open wheel ready to close", t_ready),
+    ).max(T_SPAN).min(0.0),
+    param!("T_heat", "K", "Set point while closing a wheel", t_heat).min(T_SMA_MIN).max(T_SMA_MAX),
+    param!("T_hold", "K", "Set point holding a closed wheel", t_hold).min(T_SMA_MIN).max(T_SMA_MAX),
+    param!("T_ready", "K", "Set point holding an open wheel ready to close", t_ready).min(T_SMA_MIN).max(T_SMA_MAX),
     param!(
         "k_trim",
         "K/rad",
         "Set-point trim per radian of predicted heading error while driving straight",
         k_trim
-    ),
-    param!("trim_max", "K", "Largest trim of one wheel's set point", trim_max),
+    ).min(0.0),
+    param!("trim_max", "K", "Largest trim of one wheel's set point", trim_max).max(T_SPAN).min(0.0),
     param!("e_on", "rad", "Predicted heading error that starts a turn", e_on),
-    param!("e_off", "rad", "Predicted heading error that ends a turn", e_off),
+    param!("e_off", "rad", "Predicted heading error that ends a turn", e_off).min(0.0),
     param!(
         "omega_settle",
         "rad/s",
         "A counter-turn waits until the yaw rate is below this",
         omega_settle
-    ),
-    param!("t_yaw", "s", "Yaw decay time once both wheels are equal", t_yaw),
-    param!("t_brake", "s", "Time to close the open wheel and for it to snap", t_brake),
+    ).min(0.0),
+    param!("t_yaw", "s", "Yaw decay time once both wheels are equal", t_yaw).min(0.0),
+    param!("t_brake", "s", "Time to close the open wheel and for it to snap", t_brake).min(0.0),
     param!(
         "t_release_min",
         "s",
         "Both closed wheels are released only this far (in time) from the waypoint",
         t_release_min
-    ),
+    ).min(0.0),
     param!(
         "T_sync",
         "K",
         "While releasing, the cooler wheel is held this far below the hotter",
         t_sync
-    ),
+    ).min(0.0).max(T_SPAN),
     param!(
         "heat_rate",
         "K/s",
@@ -245,7 +261,7 @@ pub static VARIABLES: &[V] = with_waypoints!([
         "K",
         "Ambient temperature assumed for the turn-onset latency",
         t_amb
-    ),
+    ).min(T_AMB_MIN).max(T_AMB_MAX),
     param!(
         "omega_mismatch",
         "rad/s",
@@ -259,22 +275,22 @@ pub static VARIABLES: &[V] = with_waypoints!([
         t_mismatch
     ),
 
-    param!("t_filter", "s", "Time constant of the yaw-rate filter", t_filter),
-    param!("k_p", "A2/K", "Proportional gain of the temperature loops, on I^2", k_p),
-    param!("k_i", "A2/(K.s)", "Integral gain of the temperature loops", k_i),
+    param!("t_filter", "s", "Time constant of the yaw-rate filter", t_filter).min(0.0),
+    param!("k_p", "A2/K", "Proportional gain of the temperature loops, on I^2", k_p).min(0.0),
+    param!("k_i", "A2/(K.s)", "Integral gain of the temperature loops", k_i).min(0.0),
     param!(
         "t_no_progress",
         "s",
         "A waypoint without progress for this long is unreachable",
         t_no_progress
     ),
-    param!("progress_min", "m", "Distance improvement that counts as progress", progress_min),
+    param!("progress_min", "m", "Distance improvement that counts as progress", progress_min).min(0.0),
     param!(
         "rate_min",
         "K/s",
         "Heating rate below which the current limit is too low (with t_stall)",
         rate_min
-    ),
+    ).min(0.0),
     param!(
         "t_stall",
         "s",
@@ -294,12 +310,14 @@ pub static VARIABLES: &[V] = with_waypoints!([
     29 => "30", 30 => "31", 31 => "32";
     // Appended after the waypoints, so earlier value references stay.
     [
-        crate::table_invalid_inputs!(FmuParams, invalid_inputs),
+        crate::table_invalid_inputs!(FmuParams, policy.invalid_inputs),
         param!(
             "t_wrong_way",
             "s",
             "How long a turn the other way than estimated, faster than omega_mismatch, must last",
             t_wrong_way
         ),
+        crate::table_max_steps!(FmuParams, policy.max_steps),
+        crate::table_inputs_held!(),
     ]
 );

@@ -8,8 +8,8 @@
 //! Model Exchange master locate where a force switches on or off.
 mod variables;
 
-use crate::fmu::{At, DefaultExperiment, FmuModel, InvalidInputs, ModelInfo, StructureSample};
-use crate::fmu::{WithPolicy, INVALID_INPUTS_NAME, INVALID_INPUTS_TYPE};
+use crate::fmu::{At, DefaultExperiment, FmuModel, ModelInfo, Policy, StructureSample};
+use crate::fmu::{WithPolicy, INVALID_INPUTS_NAME, INVALID_INPUTS_TYPE, MAX_STEPS_NAME};
 use crate::model::params_check::all_finite;
 use crate::model::ModelError;
 use crate::terrain::{forces, indicators, on_patch, TerrainParams};
@@ -138,8 +138,8 @@ impl FmuModel for TerrainFmu {
         Ok(TerrainFmu { params: p.model })
     }
 
-    fn invalid_inputs(p: &FmuParams) -> InvalidInputs {
-        p.invalid_inputs
+    fn policy(p: &FmuParams) -> Policy {
+        p.policy
     }
 
     /// F = delta1 sin(omega1 t + rho) + ...: the outputs change with time alone.
@@ -189,15 +189,48 @@ impl FmuModel for TerrainFmu {
         0.0
     }
 
-    /// No samples: the sampled Jacobian would be zero; the dependencies are declared.
+    /// The default patches with each wheel on one of them: the sampled Jacobian is zero (the
+    /// dependencies on the contact points are declared), and the outputs then depend on every
+    /// parameter of the forcing and of those patches (the initial dependencies).
     fn structure_samples() -> Result<Vec<StructureSample<Self>>, ModelError> {
-        Ok(Vec::new())
+        let mut params = FmuParams::default();
+        // Both harmonics on, so that their parameters are seen.
+        params.model.forcing.delta2 = [1.0, 0.5];
+        let [p1, p2] = [params.model.patches[0], params.model.patches[1]];
+        let centre =
+            |p: crate::terrain::Patch| [0.5 * (p.x_min + p.x_max), 0.5 * (p.y_min + p.y_max)];
+        let ([x1, y1], [x2, y2]) = (centre(p1), centre(p2));
+        Ok(vec![StructureSample {
+            params,
+            points: vec![
+                (Vec::new(), vec![x1, y1, x2, y2]),
+                (Vec::new(), vec![x2, y2, x1, y1]),
+            ],
+        }])
     }
 
     /// Each wheel's outputs depend on its own contact point (through the on-patch indicator).
     fn declared_dependencies() -> &'static [(&'static str, &'static [&'static str])] {
-        const A: &[&str] = &["x_contact_A", "y_contact_A"];
-        const B: &[&str] = &["x_contact_B", "y_contact_B"];
+        // The patches enter only through the on-patch test: a parameter dependency the
+        // nudges of initial_dependencies cannot see either.
+        const A: &[&str] = &[
+            "x_contact_A",
+            "y_contact_A",
+            "n_patches",
+            "x_min",
+            "x_max",
+            "y_min",
+            "y_max",
+        ];
+        const B: &[&str] = &[
+            "x_contact_B",
+            "y_contact_B",
+            "n_patches",
+            "x_min",
+            "x_max",
+            "y_min",
+            "y_max",
+        ];
         &[("F_A", A), ("on_patch_A", A), ("F_B", B), ("on_patch_B", B)]
     }
 
@@ -229,7 +262,7 @@ pub fn parameter_values(p: &TerrainParams) -> Vec<(&'static str, f64)> {
                 .find_map(|g| g.index_of(*vr as u32))
                 .map_or(true, |k| k < p.model.n_patches)
         })
-        .filter(|(_, v)| v.name != INVALID_INPUTS_NAME)
+        .filter(|(_, v)| v.name != INVALID_INPUTS_NAME && v.name != MAX_STEPS_NAME)
         .filter_map(|(_, v)| match v.access {
             Access::Param { get, .. } => Some((v.name, get(p))),
             Access::Integer { get, .. } => Some((v.name, f64::from(get(p)))),

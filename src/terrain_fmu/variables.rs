@@ -157,5 +157,9 @@ pub static VARIABLES: &[V] = with_patches!([
     8 => "9", 9 => "10", 10 => "11", 11 => "12", 12 => "13", 13 => "14", 14 => "15",
     15 => "16";
     // Appended after the patches, so earlier value references stay.
-    [crate::table_invalid_inputs!(FmuParams, invalid_inputs)]
+    [
+        crate::table_invalid_inputs!(FmuParams, policy.invalid_inputs),
+        crate::table_max_steps!(FmuParams, policy.max_steps),
+        crate::table_inputs_held!(),
+    ]
 );

@@ -80,3 +80,14 @@ pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
         componentEnvironment: log as *const Log as *mut libc::c_void,
     }
 }
+
+/// The reports of a normal run in `log`: messages logged with the status fmi2Warning in the
+/// category `logStatusWarning` (the calls themselves returned fmi2OK).
+pub fn reports(log: &Log) -> Vec<String> {
+    log.borrow()
+        .iter()
+        .filter(|r| r.status == fmi2Status::fmi2Warning)
+        .inspect(|r| assert_eq!(r.category, "logStatusWarning", "{}", r.message))
+        .map(|r| r.message.clone())
+        .collect()
+}

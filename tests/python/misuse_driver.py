@@ -662,9 +662,14 @@ def case_cs_temperatures(f, vr):
             f.to_continuous_time(c)
             out[f"continuous_time:{key}"] = set_real(L, c, vr[name], value)
             L.fmi2FreeInstance(c)
-    # Control: a cold but physical temperature and a hot one are accepted, and a step runs.
+    # Control: the coldest and the hottest temperature of the declared range (200 .. 500 K)
+    # and a hot one are accepted, and a step runs; just outside the range they are refused.
     c = f.cs_instance()
-    out["T_A=1"] = set_real(L, c, vr["T_A"], 1.0)
+    out["T_A=500"] = set_real(L, c, vr["T_A"], 500.0)
+    out["T_A=500.0001"] = set_real(L, c, vr["T_A"], 500.0001)
+    L.fmi2FreeInstance(c)
+    c = f.cs_instance()
+    out["T_A=200"] = set_real(L, c, vr["T_A"], 200.0)
     out["T_B=360"] = set_real(L, c, vr["T_B"], 360.0)
     out["step_with_physical_temperatures"] = L.fmi2DoStep(c, 0.0, 0.01, 1)
     L.fmi2FreeInstance(c)

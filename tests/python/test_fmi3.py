@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-MODELS = ("OrigamiRobot", "SmaHeater", "Steering", "Terrain")
+MODELS = ("OrigamiRobot", "SmaHeater", "Steering", "Terrain", "CurrentProfile")
 FMU3 = {m: ROOT / "target" / "fmu3" / f"{m}.fmu" for m in MODELS}
 FMU2 = {m: ROOT / "target" / "fmu" / f"{m}.fmu" for m in MODELS}
 DRIVER = Path(__file__).with_name("misuse3_driver.py")
@@ -203,6 +203,8 @@ SCENARIOS = {
     "Steering": {"T_A": 330.0, "T_B": 330.0, "Phi": 1.0},
     # Wheel A's contact point on the first default patch: F_A follows the soil force.
     "Terrain": {"x_contact_A": 3.0, "y_contact_A": 5.0},
+    # The default profile: wheel A's current ramps up at 2 s.
+    "CurrentProfile": {},
 }
 
 
@@ -210,7 +212,7 @@ def simulate(path, fmi_type, model, **kw):
     from fmpy import simulate_fmu
 
     extra = {}
-    if model in ("Steering", "Terrain") and fmi_type == "ModelExchange":
+    if model in ("Steering", "Terrain", "CurrentProfile") and fmi_type == "ModelExchange":
         # No continuous states: CVode cannot start on the output grid; Euler takes the events.
         extra = {"solver": "Euler", "step_size": 0.01}
     return simulate_fmu(str(path), fmi_type=fmi_type, stop_time=3.0, output_interval=0.01,
@@ -228,11 +230,13 @@ def test_fmpy_run_equals_the_fmi2_run(model, fmi_type):
     # 301 output points (Euler of the controller adds its event instants to both).
     assert len(r2) == len(r3) >= 301
     common = [c for c in r2.dtype.names if c in r3.dtype.names]
-    assert len(common) >= (5 if model == "Terrain" else 10)  # the terrain has 4 outputs
+    # The terrain has 4 outputs and a counter, the profile 2 and a counter.
+    assert len(common) >= {"Terrain": 5, "CurrentProfile": 3}.get(model, 10)
     for c in common:
         assert np.array_equal(r2[c], r3[c]), (c, float(np.max(np.abs(r2[c] - r3[c]))))
     # Not a trivially constant run.
-    moving = {"OrigamiRobot": "x", "SmaHeater": "T_A", "Steering": "mode", "Terrain": "F_A"}[model]
+    moving = {"OrigamiRobot": "x", "SmaHeater": "T_A", "Steering": "mode", "Terrain": "F_A",
+              "CurrentProfile": "I_A"}[model]
     assert np.ptp(r3[moving]) > 0, moving
 
 

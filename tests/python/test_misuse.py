@@ -259,10 +259,12 @@ def test_non_physical_temperatures_are_refused(case):
             assert res[f"msgs_step_complete:{key}"], f"{key} refused without a message"
             # Before initialization: at once or, at the latest, at fmi2ExitInitializationMode.
             assert res[f"instantiated:{key}"] == ERROR or res.get(f"instantiated_exit_init:{key}") == ERROR, res
-    # 1 K on one wheel and 360 K on the other pulls a wheel off the floor at once: the step
-    # is accepted with the lift-off warning (tests/lift_off.rs).
-    assert res["T_A=1"] == OK and res["T_B=360"] == OK, res
-    assert res["step_with_physical_temperatures"] in (OK, WARNING), res
+    # The declared range is the accepted one; 200 K on one wheel and 360 K on the other pull a
+    # wheel off the floor at once: the step is accepted (fmi2OK) and the lift-off is reported
+    # in the log (tests/lift_off.rs).
+    assert res["T_A=500"] == OK and res["T_A=500.0001"] == ERROR, res
+    assert res["T_A=200"] == OK and res["T_B=360"] == OK, res
+    assert res["step_with_physical_temperatures"] == OK, res
 
 
 def test_non_physical_parameter_is_refused(case):

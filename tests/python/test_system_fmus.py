@@ -1,4 +1,5 @@
-"""The other FMUs of the system, SmaHeater.fmu, Steering.fmu and Terrain.fmu, built by the same
+"""The other FMUs of the system, SmaHeater.fmu, Steering.fmu, Terrain.fmu and CurrentProfile.fmu,
+built by the same
 command and the same FMI 2.0 layer as the robot: fmpy validate, fmutool -check, xmllint against the FMI
 2.0 XSD, exactly the 44 FMI 2.0 symbols, both interfaces, and a short simulation in each
 interface that checks behaviour (heating raises the temperature; the controller's currents
@@ -16,7 +17,8 @@ import pytest
 from test_conformance import ALL_FUNCTIONS
 
 ROOT = Path(__file__).resolve().parents[2]
-FMUS = {name: ROOT / "target" / "fmu" / f"{name}.fmu" for name in ("SmaHeater", "Steering", "Terrain")}
+FMUS = {name: ROOT / "target" / "fmu" / f"{name}.fmu"
+        for name in ("SmaHeater", "Steering", "Terrain", "CurrentProfile")}
 
 
 @pytest.fixture(scope="module", params=sorted(FMUS))
@@ -117,3 +119,38 @@ def test_controller_samples_and_turns_towards_the_waypoint(fmi_type):
     assert len(changes) > 0
     assert np.all(np.abs(changes / 0.05 - np.round(changes / 0.05)) < 0.25), changes
     assert np.any(r["mode"] == 1.0), "never turning left"
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_current_profile_follows_its_points(fmi_type):
+    """The default profile (the Fig. 11 manoeuvre): 0 A until 2 s, a 0.1 s ramp to 12 A on
+    wheel A, held to 3.6 s, down to 5 A; the output derivative in Co-Simulation is the ramp's
+    slope (the outputs depend on time alone)."""
+    from fmpy import simulate_fmu
+
+    extra = {"solver": "Euler", "step_size": 0.01} if fmi_type == "ModelExchange" else {}
+    r = simulate_fmu(str(FMUS["CurrentProfile"]), fmi_type=fmi_type, stop_time=8.0, output_interval=0.01,
+                     output=["I_A", "I_B"], **extra)
+    t = r["time"]
+    expected_a = np.interp(t, [0, 2.0, 2.1, 3.6, 3.7, 6.2, 6.3, 7.8, 7.9], [0, 0, 12, 12, 5, 5, 5, 5, 5])
+    expected_b = np.interp(t, [0, 6.2, 6.3, 7.8, 7.9], [0, 0, 12, 12, 5])
+    assert np.max(np.abs(r["I_A"] - expected_a)) < 1e-9
+    assert np.max(np.abs(r["I_B"] - expected_b)) < 1e-9
+    if fmi_type == "CoSimulation":
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+
+        path = FMUS["CurrentProfile"]
+        md = read_model_description(str(path))
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName="p")
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.doStep(0.0, 2.05)
+        slope = fmu.getRealOutputDerivatives([vr["I_A"], vr["I_B"]], [1, 1])
+        assert slope[0] == pytest.approx(120.0, rel=1e-9) and slope[1] == 0.0
+        fmu.terminate()
+        fmu.freeInstance()

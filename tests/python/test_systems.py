@@ -9,30 +9,32 @@ What the two masters really do (read from their sources, checked by the runs her
 ---------------------------------------------------------------------------------------------
 fmpy `simulate_ssp`:
   * sets parameters only from its `parameter_set=` argument, never from the SSD's
-    ParameterBindings: `parameter_set()` below builds it from the archive's own .ssv files;
+    ParameterBindings. The archives therefore carry each component as a configured copy of its
+    FMU (`resources/<component>/<id>.fmu`): its modelDescription.xml has the binding's values as
+    start values, and its binary starts from them (`resources/start_values.txt`). The archives
+    run as released, with no `parameter_set` (`test_archive_structure`, `run`);
   * starts every connector at 0.0 and applies the connections only after all components have
     stepped (Jacobi). During the first step every connected input therefore sees 0.0, a 0 K
     temperature for the robot and the controller. No wiring avoids it: fmpy never reads an
     output before the first doStep, and it ignores the SSD's LinearTransformation offsets.
-    The archives set `invalid_inputs = hold` on every component (its `.ssv`), so the FMUs
-    keep the inputs' start values for that step and log a warning; the runs are then the
-    same, bit for bit, as those of a master that propagates the connections before the first
-    step (`test_fmpy_runs_the_archives_because_the_components_hold_placeholders`). With the
-    FMUs' default `invalid_inputs = refuse`, fmpy raises on the robot's fmi2SetReal;
-  * feeds the SSD's system *input* connectors from `input={name: f(time)}`: the value is set on
-    the system connector before each step and reaches the component through the connection
-    after the step, i.e. one step late; the open loop passes f(t + h) so that the heater sees
-    the profile at the start of each step, as in the container;
+    The configured copies have `invalid_inputs = hold`, so the FMUs keep the inputs' start
+    values for that step and report it in the log (the call returns fmi2OK); the runs are then
+    the same, bit for bit, as those of a master that propagates the connections before the
+    first step (`test_fmpy_runs_the_archives_as_released`). With the FMUs' default
+    `invalid_inputs = refuse` fmpy raises on the robot's fmi2SetReal;
   * records one column per connector (system connectors by their bare name, component
     connectors as `component.name`), and labels the values reached at t + h with t.
+
+The open loop's currents come from a source FMU (CurrentProfile.fmu, whose default profile is
+the Fig. 11 manoeuvre): every master runs the archive with nothing fed from outside.
 
 fmucontainer (CLI: `fmucontainer -container SYS.ssp[:STEP] [-fmu-directory DIR] [-mt]
 [-sequential] [-datalog] [-debug] [-dump-json] [-fmi 2|3] ...`; `-help` lists the rest):
   * from an .ssp it reads only System, Component and Connection elements (auto-link, auto-input,
     auto-output and auto-parameter are forced off); ParameterBindings are ignored and
-    parameters are not exposed. The container is built here with the toolbox's Python API
-    (`Assembly(...).make_fmu()`, what the CLI calls) plus `add_start_value` for each .ssv
-    value (what a JSON description's "start" entries do): `container_fmu()`;
+    parameters are not exposed: the configured copies carry the values. The container is built
+    here with the toolbox's Python API (`Assembly(...).make_fmu()`, what the CLI calls):
+    `container_fmu()`; `test_fmucontainer_cli_builds_the_ssp` runs the CLI itself;
   * embedded FMUs are named after their files (OrigamiRobot.fmu, ...), not the SSD's component
     names; container inputs and outputs are the SSD's system connectors;
   * STEP is the container's fixed internal step; by default the FMUs step in parallel
@@ -92,6 +94,9 @@ RUNS = SYSTEMS / "runs"
 BUILD = "cargo run --release --bin build-systems"
 
 SYSTEM_NAMES = ("OpenLoopFig11", "ClosedLoopSquare", "ClosedLoopSlalom")
+# The FMU of each component of the systems.
+IDENTIFIERS = {"currents": "CurrentProfile", "heater": "SmaHeater", "robot": "OrigamiRobot",
+               "controller": "Steering", "terrain": "Terrain"}
 # Communication steps [s]: binary fractions, so that both masters step at identical times.
 STEPS = (1 / 32, 1 / 128, 1 / 512)
 # Signals compared between masters and between steps.
@@ -145,33 +150,19 @@ def parameter_set(name: str):
 
 
 def container_fmu(name: str, h: float, work: Path) -> Path:
-    """The container FMU of system `name` with internal step h, its start values from the
-    archive's .ssv (fmucontainer's SSP reader ignores ParameterBindings)."""
+    """The container FMU of system `name` with internal step h, built from the archive as
+    released (its components are configured copies: no start values to add)."""
     import logging
 
     from fmu_manipulation_toolbox.assembly import Assembly
 
     work.mkdir(parents=True, exist_ok=True)
     ssp = shutil.copy(ssp_path(name), work / f"{name}.ssp")
-    sources = {c.get("name"): Path(c.get("source")).name
-               for c in ssd_root(name).iterfind("ssd:System/ssd:Elements/ssd:Component", NS)}
     logging.getLogger("fmu_manipulation_toolbox").setLevel(logging.ERROR)
-    assembly = Assembly(Path(ssp).name, default_step_size=h, fmu_directory=work)
-    fmu_names = assembly.root.fmu_names_list
-    for (component, variable), (_, value) in ssv_values(name).items():
-        fmu_name = next(n for n in fmu_names if Path(n).name == sources[component])
-        assembly.root.add_start_value(fmu_name, variable, value)
-    assembly.make_fmu()
+    Assembly(Path(ssp).name, default_step_size=h, fmu_directory=work).make_fmu()
     fmu = work / f"{name}.fmu"
     assert fmu.is_file(), f"fmucontainer did not write {fmu}"
     return fmu
-
-
-def current_profile(name: str):
-    """The open loop's current profile (resources/currents.csv of the archive)."""
-    with zipfile.ZipFile(ssp_path(name)) as z:
-        text = z.read("resources/currents.csv").decode()
-    return np.genfromtxt(io.StringIO(text), delimiter=",", names=True)
 
 
 def stop_time(name: str) -> float:
@@ -190,30 +181,19 @@ def run(name: str, master: str, h: float) -> dict:
     stop = stop_time(name)
     n = int(round(stop / h))
     assert abs(n * h - stop) < 1e-12, "the stop time must be a multiple of the step"
-    has_profile = name == "OpenLoopFig11"
     work = RUNS / f"work-{name}-{h:.9f}"
     if master == "fmpy":
-        inputs = {}
-        if has_profile:
-            prof = current_profile(name)
-            # One step ahead: fmpy delivers a system input to the component one step late.
-            inputs = {s: (lambda t, s=s: float(np.interp(t + h, prof["time"], prof[s]))) for s in ("I_A", "I_B")}
         t0 = time.perf_counter()
-        r = simulate_ssp(str(ssp_path(name)), stop_time=stop, step_size=h,
-                         parameter_set=parameter_set(name), input=inputs)
+        # As released: no parameter_set, no input.
+        r = simulate_ssp(str(ssp_path(name)), stop_time=stop, step_size=h)
         WALL[(name, master, h)] = time.perf_counter() - t0
         assert len(r) >= n
         out = {c: np.asarray(r[c][:n], dtype=float) for c in r.dtype.names if c != "time"}
     else:
         fmu = container_fmu(name, h, work)
-        kw = {}
-        if has_profile:
-            prof = current_profile(name)
-            kw["input"] = np.array([tuple(row) for row in prof],
-                                   dtype=[("time", float), ("I_A", float), ("I_B", float)])
         t0 = time.perf_counter()
         r = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=stop, step_size=h,
-                         output_interval=h, **kw)
+                         output_interval=h)
         WALL[(name, master, h)] = time.perf_counter() - t0
         assert len(r) == n + 1 and abs(r["time"][-1] - stop) < 1e-9
         out = {c: np.asarray(r[c][1:], dtype=float) for c in r.dtype.names if c != "time"}
@@ -228,6 +208,31 @@ def run(name: str, master: str, h: float) -> dict:
 
 # ---------------------------------------------------------------------------------------------
 # The archives.
+
+def check_configured_copy(data: bytes, identifier: str, bound: dict, source: str):
+    """An archive's copy of an FMU for one component: the binaries and documentation of the FMU
+    build-fmu wrote, a modelDescription.xml that differs only in the start values of the bound
+    variables (equal to the binding's values), and resources/start_values.txt listing exactly
+    those values (which the binary applies at instantiation)."""
+    with zipfile.ZipFile(io.BytesIO(data)) as copy, zipfile.ZipFile(FMU_DIR / f"{identifier}.fmu") as orig:
+        names = set(copy.namelist()) - {"resources/start_values.txt", "resources/"}
+        assert names == set(orig.namelist()) - {"resources/"}, f"{source}: {names ^ set(orig.namelist())}"
+        for n in names - {"modelDescription.xml"}:
+            assert copy.read(n) == orig.read(n), f"{source}: {n} differs from {FMU_DIR / identifier}.fmu (stale?)"
+        mine, base = (ET.fromstring(z.read("modelDescription.xml")) for z in (copy, orig))
+        starts = lambda root: {sv.get("name"): next(iter(sv)).get("start") for sv in root.iter("ScalarVariable")}
+        a, b = starts(mine), starts(base)
+        changed = {k for k in a if a[k] != b[k]}
+        assert changed <= set(bound), f"{source}: unbound start values changed: {changed - set(bound)}"
+        for k, v in bound.items():
+            assert float(a[k]) == float(v), f"{source}: {k} starts at {a[k]}, the binding says {v}"
+        # Nothing else differs: with the original start values put back, the same document.
+        for sv in mine.iter("ScalarVariable"):
+            next(iter(sv)).set("start", b[sv.get("name")]) if b[sv.get("name")] is not None else None
+        assert ET.tostring(mine) == ET.tostring(base), f"{source}: the model description differs"
+        lines = [line.split("=") for line in copy.read("resources/start_values.txt").decode().splitlines()
+                 if line and not line.startswith("#")]
+        assert {k.strip(): float(v) for k, v in lines} == {k: float(v) for k, v in bound.items()}
 
 @pytest.mark.parametrize("name", SYSTEM_NAMES)
 def test_archive_validates_against_the_ssp_1_0_schemas(name, tmp_path):
@@ -256,14 +261,15 @@ def test_archive_structure(name):
     expected = {"heater": "SmaHeater", "robot": "OrigamiRobot"}
     if name.startswith("ClosedLoop"):
         expected["controller"] = "Steering"
+    else:
+        expected["currents"] = "CurrentProfile"
     assert set(components) == set(expected)
+    values = ssv_values(name)
     with zipfile.ZipFile(ssp_path(name)) as z:
         for c, identifier in expected.items():
             source = components[c].get("source")
-            assert source == f"resources/{identifier}.fmu"
-            # The FMU in the archive is the one build-fmu wrote.
-            assert z.read(source) == (FMU_DIR / f"{identifier}.fmu").read_bytes(), \
-                f"{source} is stale: rerun `{BUILD}`"
+            bound = {v: text for (comp, v), (_, text) in values.items() if comp == c}
+            check_configured_copy(z.read(source), identifier, bound, source)
     # The connectors fmpy records: Phi, T_A, T_B at system level.
     system_connectors = {k.get("name"): k.get("kind") for k in system.iterfind("ssd:Connectors/ssd:Connector", NS)}
     for k in ("Phi", "T_A", "T_B", "x_G", "y_G"):
@@ -301,6 +307,12 @@ def test_fmucontainer_cli_builds_the_ssp(tmp_path):
     system = ssd_root(name).find("ssd:System", NS)
     declared = {k.get("name"): k.get("kind") for k in system.iterfind("ssd:Connectors/ssd:Connector", NS)}
     assert exposed == declared
+    # The configured copies inside make the container's robot drive at 2 m/s.
+    from fmpy import simulate_fmu
+
+    r = simulate_fmu(str(tmp_path / f"{name}.fmu"), fmi_type="CoSimulation", stop_time=2.0,
+                     step_size=1 / 128, output_interval=1 / 128)
+    assert r["x_G"][-1] - r["x_G"][0] > 3.5, r["x_G"][-1]
 
 
 def with_policy(pset, component: str, code: int):
@@ -313,28 +325,28 @@ def with_policy(pset, component: str, code: int):
     return ParameterSet(parameters=params)
 
 
-def test_fmpy_runs_the_archives_because_the_components_hold_placeholders(tmp_path, capsys):
-    """fmpy as released hands every connected input 0.0 for the first step. With the FMUs'
-    default `invalid_inputs = refuse` the robot refuses T_A = 0 K and fmpy raises; with the
-    archive's `hold` each placeholder temperature is logged once and its start value kept,
-    and the run equals a master that propagates the connections before the first step: the
-    container, bit for bit (test_masters_agree), and fmpy itself when the connections are
-    applied once by hand before the first step (below)."""
+def test_fmpy_runs_the_archives_as_released(tmp_path, capsys):
+    """fmpy as released ignores the bindings (the configured copies carry them) and hands every
+    connected input 0.0 for the first step. The copies' `invalid_inputs = hold` keeps each
+    placeholder temperature's start value and reports it once in the log, every call returns
+    fmi2OK, and the run equals a master that propagates the connections before the first step
+    (fmpy itself with the connections applied once by hand before the first step, below; and
+    the container, bit for bit, test_masters_agree). With `invalid_inputs = refuse` (given
+    through fmpy's parameter_set) the robot refuses T_A = 0 K and fmpy raises."""
     import tempfile
 
     import fmpy.ssp.simulation as sim
 
     name, h = "ClosedLoopSquare", 1 / 32
-    pset = parameter_set(name)
-    assert {p.name: p.value for p in pset.parameters if p.name.endswith(".invalid_inputs")} == {
+    assert {p.name: p.value for p in parameter_set(name).parameters if p.name.endswith(".invalid_inputs")} == {
         "heater.invalid_inputs": "2", "robot.invalid_inputs": "2", "controller.invalid_inputs": "2"}
     saved, tempfile.tempdir = tempfile.tempdir, str(tmp_path)  # fmpy leaves its unzipped files
     try:
         with pytest.raises(Exception, match="fmi2SetReal"):
             sim.simulate_ssp(str(ssp_path(name)), stop_time=0.1, step_size=h,
-                             parameter_set=with_policy(pset, "robot", 1))
+                             parameter_set=with_policy(parameter_set(name), "robot", 1))
         capsys.readouterr()
-        held = sim.simulate_ssp(str(ssp_path(name)), stop_time=2.0, step_size=h, parameter_set=pset)
+        held = sim.simulate_ssp(str(ssp_path(name)), stop_time=2.0, step_size=h)
         log = capsys.readouterr().out
         # fmpy's own loop, with every output read after initialization and the connections
         # applied once before the first step: no input ever sees a placeholder.
@@ -361,8 +373,7 @@ def test_fmpy_runs_the_archives_because_the_components_hold_placeholders(tmp_pat
 
         sim.instantiate_fmu, sim.do_step = instantiate_fmu, do_step
         try:
-            propagated = sim.simulate_ssp(str(ssp_path(name)), stop_time=2.0, step_size=h,
-                                          parameter_set=pset)
+            propagated = sim.simulate_ssp(str(ssp_path(name)), stop_time=2.0, step_size=h)
         finally:
             sim.instantiate_fmu, sim.do_step = original
         log_propagated = capsys.readouterr().out
@@ -371,12 +382,12 @@ def test_fmpy_runs_the_archives_because_the_components_hold_placeholders(tmp_pat
     # Robot and controller each hold T_A and T_B once; the heater is given nothing unusable.
     holds = [line for line in log.splitlines() if "invalid_inputs = hold" in line]
     assert len(holds) == 4, log
-    assert sum("T_A keeps 288 K" in line for line in holds) == 2
-    assert sum("T_B keeps 288 K" in line for line in holds) == 2
+    assert sum("T_A keeps 288.0 K" in line for line in holds) == 2
+    assert sum("T_B keeps 288.0 K" in line for line in holds) == 2
     assert "invalid_inputs = hold" not in log_propagated
     for c in SIGNALS + ("I_A", "I_B"):
         np.testing.assert_array_equal(held[c], propagated[c], err_msg=c)
-    assert np.ptp(held["Phi"]) > 0 or np.ptp(held["x_G"]) > 1.0, "the robot moved"
+    assert np.ptp(held["x_G"]) > 3.0, "the robot drove at 2 m/s (the bindings took effect)"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -447,6 +458,7 @@ def test_open_loop_turns_as_fig11(master):
     t_ref, phi_ref = fig11_reference()
     r = run("OpenLoopFig11", master, STEPS[1])
     t, phi = r["time"], r["Phi"]
+    assert np.max(r["I_A"]) == 12.0 and np.max(r["I_B"]) == 12.0, "the profile drives the heater"
     k = int(np.argmax(phi))
     assert phi[k] == pytest.approx(phi_ref.max(), rel=0.15), (phi[k], phi_ref.max())
     assert np.min(phi[: k + 1]) > -0.05, "the first turn is to the left"

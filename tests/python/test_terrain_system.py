@@ -19,8 +19,8 @@ The helpers (`run`, `ssp_path`, `ssv_values`, ...) are those of test_systems.py.
 import numpy as np
 import pytest
 
-from test_systems import (FMU_DIR, NS, WAYPOINT_DISTANCE, run, ssd_root, ssp_path, ssv_values,
-                          stop_time, waypoints)
+from test_systems import (IDENTIFIERS, NS, WAYPOINT_DISTANCE, check_configured_copy, run, ssd_root,
+                          ssp_path, ssv_values, stop_time, waypoints)
 from test_systems import test_archive_validates_against_the_ssp_1_0_schemas as validates
 
 NAME = "ClosedLoopPatches"
@@ -52,13 +52,14 @@ def test_archive_carries_the_terrain_and_the_fig14_forcing():
     root = ssd_root(NAME)
     system = root.find("ssd:System", NS)
     components = {c.get("name"): c.get("source") for c in system.iterfind("ssd:Elements/ssd:Component", NS)}
-    assert components == {"heater": "resources/SmaHeater.fmu", "robot": "resources/OrigamiRobot.fmu",
-                          "controller": "resources/Steering.fmu", "terrain": "resources/Terrain.fmu"}
+    assert components == {c: f"resources/{c}/{IDENTIFIERS[c]}.fmu" for c in ("heater", "robot", "controller", "terrain")}
     import zipfile
 
+    values = ssv_values(NAME)
     with zipfile.ZipFile(ssp_path(NAME)) as z:
-        for source in components.values():
-            assert z.read(source) == (FMU_DIR / source.split("/")[1]).read_bytes(), f"{source} is stale"
+        for c, source in components.items():
+            bound = {v: text for (comp, v), (_, text) in values.items() if comp == c}
+            check_configured_copy(z.read(source), IDENTIFIERS[c], bound, source)
         assert "resources/terrain.ssv" in z.namelist()
     connectors = {k.get("name"): k.get("kind") for k in system.iterfind("ssd:Connectors/ssd:Connector", NS)}
     for k in ("Phi", "T_A", "T_B", "x_G", "y_G", "F_A", "F_B", "x_contact_A", "y_contact_B"):

@@ -33,13 +33,15 @@ usage:
       run the scenario (default scenarios/fig11.toml); writes target/scenarios/<name>.csv
       and .svg (or into DIR)
   origami-robot run FILE... [--no-build] [--cs | --me] [--fmu FMU] [--out DIR] [--stop-time T]
-                    [--cases N] [--step H] [--summary JSON] [--summary-only]
+                    [--cases N] [--step H] [--summary JSON] [--summary-only] [--strict]
       run scenario files (.toml; every case of a sweep, or the first N) or SSP systems
       (.ssp: Co-Simulation at a communication step H, default the archive's, else 0.01 s, or --me: every
       FMU's Model Exchange interface in one error-controlled integrator); --summary
       writes one JSON record per scenario run (status and message, final values and
       min/max/mean of every column, Lyapunov exponent, regime, wall time) and runs every
-      file and case even when one fails; --summary-only writes no CSV or SVG
+      file and case even when one fails; --summary-only writes no CSV or SVG; --strict
+      ends a run at any status other than fmi2OK of any FMU call (as fmusim and
+      OMSimulator do)
   origami-robot euler --step H --stop T --out CSV [--drive-mode 1|2] [--v0 V]
                       [--set NAME=VALUE]...
       fixed-step explicit Euler on the Rust model from Robot::default_state() with the
@@ -89,6 +91,7 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
         step: None,
         robot_fmu: fmu_dir.join(format!("{MODEL_IDENTIFIER}.fmu")),
         no_files: false,
+        strict: false,
     };
     let mut summary: Option<PathBuf> = None;
     let mut it = args.iter();
@@ -109,6 +112,7 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
                 summary = Some(PathBuf::from(it.next().ok_or("--summary needs a file")?))
             }
             "--summary-only" if !fig11 => o.no_files = true,
+            "--strict" => o.strict = true,
             s if s.starts_with("--") => return Err(format!("unknown option {s:?}\n{USAGE}")),
             f if !fig11 => files.push(PathBuf::from(f)),
             other => return Err(format!("unexpected argument {other:?}\n{USAGE}")),

@@ -25,6 +25,9 @@ pub struct Options {
     pub robot_fmu: PathBuf,
     /// Write no CSV and no SVG (`--summary-only`).
     pub no_files: bool,
+    /// Any status other than fmi2OK from any FMU call ends the run (`--strict`: what fmusim
+    /// and OMSimulator do).
+    pub strict: bool,
 }
 
 /// Run one file. With `summary`, every scenario case is run even when one fails, and each
@@ -75,7 +78,8 @@ fn run_scenario(
         Some(f) => crate::project_root().join(f),
         None => o.robot_fmu.clone(),
     };
-    let fmu = Fmu::load(&fmu_path)?;
+    let mut fmu = Fmu::load(&fmu_path)?;
+    fmu.strict = o.strict;
     let mut cases = sc.cases();
     if let Some(n) = o.cases {
         cases.truncate(n.max(1));
@@ -351,7 +355,10 @@ fn summary_text(tr: &Trajectory) -> Result<(), String> {
 /// (`--me`).
 fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
     let ssp = Ssp::read(file)?;
-    let fmus = ssp.load_fmus()?;
+    let mut fmus = ssp.load_fmus()?;
+    for f in &mut fmus {
+        f.strict = o.strict;
+    }
     let stop = o
         .stop_time
         .or(ssp.stop_time)
