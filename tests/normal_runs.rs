@@ -533,3 +533,33 @@ fn the_controller_outputs_have_zero_derivatives() {
         s2::fmi2FreeInstance(c);
     }
 }
+
+/// At the declared extremes of every input the robot's communication step ends: fmi2OK, or
+/// fmi2Discard within max_steps (never a step that runs for minutes, as 1e6 N.m did).
+#[test]
+fn a_step_at_the_extremes_of_the_inputs_ends() {
+    let fmu = strict("OrigamiRobot");
+    for (name, value) in [
+        ("tau_A", 100.0),
+        ("tau_A", -100.0),
+        ("F_A", 1e4),
+        ("F_A", -1e4),
+        ("T_A", 500.0),
+        ("T_A", 200.0),
+        ("v_ref", 100.0),
+    ] {
+        let drive = if name == "v_ref" { 2.0 } else { 1.0 };
+        let cs = init(
+            &fmu,
+            Interface::CoSimulation,
+            None,
+            &[("drive_mode", drive), ("lift_off", 1.0)],
+        );
+        cs.set_number(name, value).unwrap();
+        // The step returns (a runaway step would never), OK or with a Discard.
+        match cs.do_step(0.0, 0.1) {
+            Ok(()) => {}
+            Err(e) => assert!(e.is_discard(), "{name} = {value}: {e}"),
+        }
+    }
+}

@@ -445,6 +445,9 @@ impl<M: FmuModel> FmuState<M> {
         }
         M::check_inputs(&u).map_err(|e| format!("serialized FMU state: {e}"))?;
         let model = M::build(&params).map_err(|e| format!("serialized FMU state: {e}"))?;
+        model
+            .check_discrete(&disc)
+            .map_err(|e| format!("serialized FMU state: {e}"))?;
         Ok(FmuState {
             mode,
             interface,

@@ -41,6 +41,13 @@ pub trait FmuModel: Sized + Clone + 'static {
     /// Start values of the discrete states.
     fn start_discrete(&self, _disc: &mut [f64]) {}
 
+    /// Refuse discrete states this model could never have reached (from a serialized FMU
+    /// state made outside: a count that is not a whole number, an index past the end),
+    /// naming one. Finiteness is checked by the layer.
+    fn check_discrete(&self, _disc: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Refuse physically meaningless inputs (NaN, a temperature <= 0 K, ...), naming one.
     fn check_inputs(u: &[f64]) -> Result<(), ModelError>;
 

@@ -76,13 +76,31 @@ fn open_library(dir: &Path, identifier: &str) -> Result<Library, String> {
     Ok(Library { api, _lib: lib })
 }
 
+/// The most bytes the entries of one archive may unpack to (an FMU of this project is about
+/// 1 MB, an SSP archive 2 MB): a zip bomb is refused before it fills the disk.
+pub const MAX_UNPACKED_BYTES: u64 = 1 << 30;
+/// The most entries one archive may have.
+pub const MAX_ENTRIES: usize = 100_000;
+
 /// Unpack the entries of the zip archive at `path` (an FMU, an SSP) whose names `keep`
 /// accepts into a new temporary folder. An entry whose name would leave the folder (an
-/// absolute path, `..`) is an error, kept or not.
+/// absolute path, `..`) is an error, kept or not, and so is an archive with more than
+/// [`MAX_ENTRIES`] entries or whose kept entries unpack to more than [`MAX_UNPACKED_BYTES`]
+/// (counted as they are written: a size the archive declares may lie).
 pub(super) fn unpack(
     path: &Path,
     prefix: &str,
     keep: impl Fn(&str) -> bool,
+) -> Result<tempfile::TempDir, String> {
+    unpack_within(path, prefix, keep, MAX_UNPACKED_BYTES)
+}
+
+/// [`unpack`] with `budget` bytes for the kept entries.
+fn unpack_within(
+    path: &Path,
+    prefix: &str,
+    keep: impl Fn(&str) -> bool,
+    mut budget: u64,
 ) -> Result<tempfile::TempDir, String> {
     let file =
         std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
@@ -93,6 +111,13 @@ pub(super) fn unpack(
         .tempdir()
         .map_err(|e| format!("cannot make a temporary folder: {e}"))?;
     let fail = |e: &dyn std::fmt::Display| format!("cannot unpack {}: {e}", path.display());
+    if zip.len() > MAX_ENTRIES {
+        return Err(fail(&format!(
+            "{} entries, more than an FMU or SSP archive may have ({MAX_ENTRIES})",
+            zip.len()
+        )));
+    }
+    let limit = budget;
     for i in 0..zip.len() {
         let mut entry = zip.by_index(i).map_err(|e| fail(&e))?;
         let Some(relative) = entry.enclosed_name() else {
@@ -113,7 +138,15 @@ pub(super) fn unpack(
             std::fs::create_dir_all(parent).map_err(|e| fail(&e))?;
         }
         let mut w = std::fs::File::create(&out).map_err(|e| fail(&e))?;
-        std::io::copy(&mut entry, &mut w).map_err(|e| fail(&e))?;
+        let name = entry.name().to_string();
+        let written =
+            std::io::copy(&mut (&mut entry).take(budget + 1), &mut w).map_err(|e| fail(&e))?;
+        if written > budget {
+            return Err(fail(&format!(
+                "{name}: the archive unpacks to more than {limit} bytes"
+            )));
+        }
+        budget -= written;
     }
     Ok(dir)
 }
@@ -235,6 +268,34 @@ mod tests {
         // Everything, for an archive whose every file is read (an SSP).
         let all = unpack(a.path(), "origami-test-", |_| true).unwrap();
         assert!(all.path().join("sources/model.c").is_file());
+    }
+
+    #[test]
+    fn an_archive_that_unpacks_past_the_budget_is_refused() {
+        // 4 MB of zeros deflate to a few kB: a small zip bomb against a 1 MB budget.
+        let f = tempfile::NamedTempFile::new().unwrap();
+        let mut z = zip::ZipWriter::new(f.reopen().unwrap());
+        let deflate = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        z.start_file("modelDescription.xml", deflate).unwrap();
+        z.write_all(b"<x/>").unwrap();
+        z.start_file("resources/zeros.bin", deflate).unwrap();
+        z.write_all(&vec![0u8; 4 << 20]).unwrap();
+        z.finish().unwrap();
+        assert!(std::fs::metadata(f.path()).unwrap().len() < 64 << 10);
+        let e = unpack_within(f.path(), "origami-test-", |_| true, 1 << 20).unwrap_err();
+        assert!(
+            e.contains("resources/zeros.bin") && e.contains("more than 1048576 bytes"),
+            "{e}"
+        );
+        // Within the budget it unpacks.
+        let d = unpack_within(f.path(), "origami-test-", |_| true, 5 << 20).unwrap();
+        assert_eq!(
+            std::fs::metadata(d.path().join("resources/zeros.bin"))
+                .unwrap()
+                .len(),
+            4 << 20
+        );
     }
 
     #[test]

@@ -223,7 +223,7 @@ impl Steering {
             s.t_prev = temp;
             s.best_distance = distance(pos, p.waypoint(s.waypoint.min(p.n_wp - 1)));
         }
-        s.samples += 1;
+        s.samples = s.samples.saturating_add(1);
 
         // First-order filters of the measured yaw rate and temperature rates (backward
         // differences over one sample).

@@ -169,6 +169,39 @@ fn decode(v: &[f64]) -> SteeringState {
     }
 }
 
+/// Why `d` (the discrete states) is no state of a controller with `n_wp` waypoints.
+fn disc_problem(d: &[f64], n_wp: usize) -> Option<String> {
+    let whole = |v: f64, hi: f64| v.fract() == 0.0 && (0.0..=hi).contains(&v);
+    let s = &d[disc::STATE..];
+    let n = n_wp as f64;
+    let checks: [(&str, f64, f64); 12] = [
+        ("the sample count", s[0], 2f64.powi(53)),
+        ("the waypoint index", s[1], n),
+        ("the mode", s[4], 5.0),
+        ("the phase of wheel A", s[5], 3.0),
+        ("the phase of wheel B", s[6], 3.0),
+        ("the unreachable flag", s[25], 1.0),
+        (
+            "the count of unreachable waypoints",
+            s[26],
+            f64::from(u32::MAX),
+        ),
+        ("the current-too-low flag", s[27], 1.0),
+        ("the held waypoint output", d[disc::WAYPOINT], n),
+        ("the held mode output", d[disc::MODE], 5.0),
+        ("the held unreachable flag", d[disc::UNREACHABLE], 1.0),
+        (
+            "the held current-too-low flag",
+            d[disc::CURRENT_TOO_LOW],
+            1.0,
+        ),
+    ];
+    checks
+        .iter()
+        .find(|(_, v, hi)| !whole(*v, *hi))
+        .map(|(what, v, hi)| format!("{what} is {v:?}, not a whole number in 0 ..= {hi:?}"))
+}
+
 fn hold(o: &SteeringOutputs, d: &mut [f64]) {
     d[disc::I_A] = o.i_a;
     d[disc::I_B] = o.i_b;
@@ -249,6 +282,10 @@ impl FmuModel for SteeringFmu {
 
     fn start_inputs(u: &mut [f64]) {
         u.copy_from_slice(&[0.0, 0.0, 0.0, 288.0, 288.0]);
+    }
+
+    fn check_discrete(&self, d: &[f64]) -> Result<(), String> {
+        disc_problem(d, self.steering.params().n_wp).map_or(Ok(()), Err)
     }
 
     fn start_discrete(&self, d: &mut [f64]) {

@@ -539,3 +539,45 @@ def test_closed_loop_agrees_with_model_exchange_in_one_integrator(master):
         gaps.append(float(np.max(np.hypot(x - ref["x_G"], y - ref["y_G"])[keep])))
     assert gaps[0] < 1.5 and gaps[1] < 0.7, f"{master}: largest gap to the ME run {gaps} m at steps {STEPS[:2]}"
     assert gaps[1] < gaps[0], f"{master}: the gap does not shrink with the step: {gaps}"
+
+
+def runner_cs(name: str, h: float) -> dict:
+    """The project's runner on the archive as released, Co-Simulation at step h, strict (any
+    status other than fmi2OK ends the run): {column: values at t_k = k h, k = 1..N}."""
+    runner = ROOT / "target" / "release" / "origami-robot"
+    out = RUNS / f"runner-{name}-{h:.9f}"
+    p = subprocess.run([str(runner), "run", "--no-build", "--strict", "--cs", "--step", repr(h),
+                        "--out", str(out), str(ssp_path(name))], capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-4000:]
+    r = np.genfromtxt(out / f"{name}.csv", delimiter=",", names=True)
+    # A row at every m-th communication point, m h the multiple of h nearest 0.01 s, and one
+    # at the stop time.
+    m = max(1, round(0.01 / h))
+    rows = max(1, round(stop_time(name) / (m * h)))
+    assert len(r) == rows + 1 and abs(r["time"][-1] - stop_time(name)) < 1e-9
+    return m, {c: np.asarray(r[c][1:-1], dtype=float) for c in r.dtype.names}
+
+
+def runner_gaps(name: str, h: float) -> dict:
+    """Largest difference between fmpy's run and the runner's at the runner's rows."""
+    m, b = runner_cs(name, h)
+    a = run(name, "fmpy", h)
+    k = len(b["time"])
+    return {s: float(np.max(np.abs(a[s][m - 1::m][:k] - b[s]))) for s in SIGNALS}
+
+
+# fmpy against the project's runner at the same step: the runner hands every input its
+# source's value before the first step, fmpy hands 0.0 (held, for temperatures; taken, for the
+# heater's speed and spring length): the first step differs, within the coupling error.
+RUNNER_AGREE = {"x_G": 1e-5, "y_G": 1e-5, "Phi": 1e-5, "T_A": 1e-3, "T_B": 1e-3}
+
+
+@pytest.mark.parametrize("name", SYSTEM_NAMES)
+def test_the_project_runner_agrees_with_fmpy(name):
+    """fmpy's SSP master and the project's (strict) on the archive as released, at the same
+    binary step 1/128 s: the same Jacobi co-simulation of the same FMUs but for the first
+    step's inputs (measured on the square: 5e-5 K in T_A, below 1e-6 m and rad)."""
+    h = STEPS[1]
+    gaps = runner_gaps(name, h)
+    print(name, gaps)
+    assert all(gaps[s] <= RUNNER_AGREE[s] for s in SIGNALS), f"{name}, h = {h}: fmpy - runner {gaps}"

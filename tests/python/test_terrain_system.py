@@ -115,3 +115,17 @@ def test_the_masters_agree_on_the_patches():
     a, b = run(NAME, "fmpy", H), run(NAME, "container", H)
     for s in ("x_G", "y_G", "T_A", "T_B", "F_A", "F_B"):
         assert np.max(np.abs(a[s] - b[s])) <= 1e-6, s
+
+
+def test_the_project_runner_agrees_with_fmpy_on_the_patches():
+    """The project's runner (strict) and fmpy's SSP master on the archive as released at the
+    archive's step: the same run but for the first step's inputs (test_systems.py). On the
+    patches the forcing amplifies that difference (a wheel near its snap temperature is
+    knocked a little earlier or later: src/ssp.rs, SQUARE_PATCHES): measured 1.6 cm, 0.003 rad
+    and 1.1 K apart over the lap, against below 1e-6 m without patches."""
+    from test_systems import runner_gaps
+
+    gaps = runner_gaps(NAME, H)
+    print(gaps)
+    assert max(gaps["x_G"], gaps["y_G"]) < 0.05 and gaps["Phi"] < 0.01, gaps
+    assert max(gaps["T_A"], gaps["T_B"]) < 2.0, gaps

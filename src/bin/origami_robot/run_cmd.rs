@@ -382,10 +382,17 @@ fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
     let n = ((stop - t0) / dt).round().max(1.0) as usize;
     let result = if cs {
         let h = o.step.or(ssp.step).unwrap_or(dt);
+        // Rows at communication points: every m-th, m h the multiple of h nearest 0.01 s.
+        let m = ((dt / h).round() as usize).max(1);
+        let rows = (((stop - t0) / (m as f64 * h)).round() as usize).max(1);
         let mut sim = master::CsSim::new(sys, t0);
         rec.sample(&mut sim.sys, t0)?;
-        let r = (1..=n).try_for_each(|k| {
-            let t = if k == n { stop } else { t0 + k as f64 * dt };
+        let r = (1..=rows).try_for_each(|k| {
+            let t = if k == rows {
+                stop
+            } else {
+                t0 + (k * m) as f64 * h
+            };
             sim.advance_to(t, h)?;
             rec.sample(&mut sim.sys, t)
         });
