@@ -1216,7 +1216,7 @@ pub fn closed_loop_slalom() -> SystemSpec {
 /// 327 K, the austenite temperature: one well only, which the forcing cannot leave). Where
 /// they lie matters: the forcing knocks an open wheel held near 325 K into its closed well in
 /// about one crossing in three, and the controller, which tracks the wheels' phases from their
-/// temperatures, does not recover from that (README, "Coupling the robot"); on the first patch
+/// temperatures, does not recover from that (docs/COUPLING.md); on the first patch
 /// the phase rho = 0 is one where it does not happen (measured: rho = 1.5 and 4.5 rad there
 /// close both wheels and the lap fails).
 pub const SQUARE_PATCHES: [[f64; 4]; 2] = [[3.0, 6.0, -1.5, 1.5], [17.0, 20.0, 2.0, 5.0]];

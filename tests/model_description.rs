@@ -278,29 +278,29 @@ fn exact_outputs_equal_the_model_outputs() {
     assert!(compared >= 40 * 20);
 }
 
-/// The README's variable table is generated from the variable table; regenerate it with
-/// `UPDATE_README=1 cargo test --release --test model_description`.
+/// docs/VARIABLES.md is generated from the variable table; regenerate it with
+/// `UPDATE_DOCS=1 cargo test --release --test model_description`.
 #[test]
-fn readme_variable_table_is_current() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
+fn the_variables_page_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/VARIABLES.md");
     let readme = std::fs::read_to_string(path).unwrap();
     let (begin, end) = ("<!-- variables:begin -->\n", "<!-- variables:end -->");
     let i = readme
         .find(begin)
-        .expect("README lacks the variables:begin marker")
+        .expect("docs/VARIABLES.md lacks the variables:begin marker")
         + begin.len();
     let j = readme
         .find(end)
-        .expect("README lacks the variables:end marker");
+        .expect("docs/VARIABLES.md lacks the variables:end marker");
     let table = origami_robot::fmu::variables_markdown::<RobotFmu>().unwrap();
-    if std::env::var_os("UPDATE_README").is_some() {
+    if std::env::var_os("UPDATE_DOCS").is_some() {
         let new = format!("{}{}{}", &readme[..i], table, &readme[j..]);
         std::fs::write(path, new).unwrap();
         return;
     }
     assert!(
         readme[i..j] == table,
-        "README variable table is stale: run UPDATE_README=1 cargo test --release --test model_description"
+        "docs/VARIABLES.md is stale: run UPDATE_DOCS=1 cargo test --release --test model_description"
     );
 }
 

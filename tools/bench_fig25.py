@@ -12,7 +12,7 @@ ways:
 fmpy cannot follow the forcing as an input: it sets inputs at output points and inside
 CVode's root function (the FMU has event indicators), never in the right-hand side, so the
 forcing jumps at CVode's step ends and CVode stops with "mxstep steps taken" after about
-0.1 ms at rtol 1e-10 (README, "Using the FMU in fmpy"); --fmpy-input H tries that too.
+0.1 ms at rtol 1e-10 (docs/FMI.md, "Using the FMUs in fmpy"); --fmpy-input H tries that too.
 Prints wall times and the ratios. When the examples are built (`cargo build --release
 --examples`), it also times the lower bound of every FMU path: the same DOP853 run on the
 Rust model itself, no FMI and no master in between (`examples/alone.rs`; the same steps and

@@ -1,5 +1,5 @@
 //! Documentation generated from a model's variable table: the FMU's `documentation/index.html`
-//! and the Markdown variable table of the README.
+//! and the Markdown variable table of docs/VARIABLES.md.
 use super::table::{Access, Causality, Defaults, FmuModel, Variable};
 use crate::model::ModelError;
 use std::fmt::Write as _;
@@ -91,7 +91,7 @@ fn enumeration_lines<M: FmuModel>(code: fn(&str) -> String) -> Vec<String> {
         .collect()
 }
 
-/// The variable table of the README (Markdown); a test keeps the README's copy current.
+/// The variable table of docs/VARIABLES.md (Markdown); a test keeps that copy current.
 pub fn variables_markdown<M: FmuModel>() -> Result<String, ModelError> {
     let d = Defaults::<M>::new()?;
     let mut o = String::new();

@@ -263,3 +263,29 @@ def test_runner_reports_the_lyapunov_spectrum(rust_runner, fmu_path, tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     rec = json.loads(summary.read_text())["runs"][0]
     assert rec["spectrum"] is None and "soil patches" in rec["spectrum_error"], rec
+
+
+@pytest.mark.parametrize("args", [["--help"], ["-h"], ["--version"], ["run", "--help"], ["fig11", "--help"],
+                                  ["euler", "--help"], ["run", "--version"], ["help"]])
+def test_help_and_version_exit_zero_after_any_command(rust_runner, args):
+    r = subprocess.run([str(rust_runner), *args], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stdout + r.stderr
+    if "--version" in args:
+        assert r.stdout.startswith("origami-robot ") and r.stdout.split()[1][0].isdigit(), r.stdout
+    else:
+        assert "usage:" in r.stdout and "run FILE..." in r.stdout
+
+
+def test_an_ssp_system_runs_in_co_simulation_unless_told_otherwise(rust_runner, tmp_path):
+    """`run X.ssp` is Co-Simulation (as documented): the same CSV as `--cs`, not `--me`'s."""
+    ssp = ROOT / "target" / "systems" / "OpenLoopFig11.ssp"
+    csv = {}
+    for flags in ([], ["--cs"], ["--me"]):
+        d = tmp_path / ("default" if not flags else flags[0].strip("-"))
+        r = subprocess.run([str(rust_runner), "run", "--no-build", *flags, "--stop-time", "3", "--out", str(d),
+                            str(ssp)], capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stdout + r.stderr
+        csv[d.name] = (d / "OpenLoopFig11.csv").read_bytes()
+        if not flags:
+            assert "Co-Simulation" in r.stdout and "Model Exchange" not in r.stdout, r.stdout
+    assert csv["default"] == csv["cs"] != csv["me"]

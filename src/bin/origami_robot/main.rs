@@ -25,18 +25,22 @@ fn project_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+const VERSION: &str = concat!("origami-robot ", env!("CARGO_PKG_VERSION"));
+
 const USAGE: &str = "\
 usage:
+  origami-robot --help | --version       (also after any command)
   origami-robot [fig11] [--scenario FILE] [--no-build] [--cs] [--fmu FMU] [--out DIR]
       build the FMUs (target/fmu/, FMI 3.0 in target/fmu3/), load OrigamiRobot.fmu (or FMU)
       like an importer and
       run the scenario (default scenarios/fig11.toml); writes target/scenarios/<name>.csv
       and .svg (or into DIR)
-  origami-robot run FILE... [--no-build] [--cs | --me] [--fmu FMU] [--out DIR] [--stop-time T]
+  origami-robot run FILE... [--build] [--cs | --me] [--fmu FMU] [--out DIR] [--stop-time T]
                     [--cases N] [--step H] [--summary JSON] [--summary-only] [--strict]
-      run scenario files (.toml; every case of a sweep, or the first N) or SSP systems
-      (.ssp: Co-Simulation at a communication step H, default the archive's, else 0.01 s, or --me: every
-      FMU's Model Exchange interface in one error-controlled integrator); --summary
+      run scenario files (.toml: Model Exchange unless --cs; every case of a sweep, or the
+      first N) or SSP systems (.ssp: Co-Simulation at a communication step H, default the
+      archive's, else 0.01 s, unless --me: every FMU's Model Exchange interface in one
+      error-controlled integrator); --summary
       writes one JSON record per scenario run (status and message, final values and
       min/max/mean of every column, Lyapunov exponent, regime, wall time) and runs every
       file and case even when one fails; --summary-only writes no CSV or SVG; --strict
@@ -50,12 +54,21 @@ usage:
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    // `--help` and `--version` answer after any command too (`run --help`).
+    if args.iter().any(|a| a == "-h" || a == "--help") {
+        println!("{USAGE}");
+        return ExitCode::SUCCESS;
+    }
+    if args.iter().any(|a| a == "-V" || a == "--version") {
+        println!("{VERSION}");
+        return ExitCode::SUCCESS;
+    }
     let result = match args.first().map(String::as_str) {
         None => run(&[], true),
         Some("fig11") => run(&args[1..], true),
         Some("run") => run(&args[1..], false),
         Some("euler") => euler::run(&args[1..]),
-        Some("-h") | Some("--help") | Some("help") => {
+        Some("help") => {
             println!("{USAGE}");
             Ok(())
         }
@@ -82,9 +95,11 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
     let fmu_dir = packaging::default_fmu_dir()?;
     let target = fmu_dir.parent().unwrap_or(&fmu_dir).to_path_buf();
     let mut files: Vec<PathBuf> = vec![];
-    let mut build = true;
+    // `fig11` (what `cargo run --release` runs) builds the FMUs first; `run` uses the built
+    // ones unless asked (`--build`).
+    let mut build = fig11;
     let mut o = run_cmd::Options {
-        interface: Interface::ModelExchange,
+        interface: None,
         out_dir: target.join("scenarios"),
         stop_time: None,
         cases: None,
@@ -101,8 +116,9 @@ fn run(args: &[String], fig11: bool) -> Result<(), String> {
                 files.push(PathBuf::from(it.next().ok_or("--scenario needs a file")?))
             }
             "--no-build" => build = false,
-            "--cs" => o.interface = Interface::CoSimulation,
-            "--me" if !fig11 => o.interface = Interface::ModelExchange,
+            "--build" => build = true,
+            "--cs" => o.interface = Some(Interface::CoSimulation),
+            "--me" if !fig11 => o.interface = Some(Interface::ModelExchange),
             "--out" => o.out_dir = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "--fmu" => o.robot_fmu = PathBuf::from(it.next().ok_or("--fmu needs a file")?),
             "--stop-time" if !fig11 => o.stop_time = Some(number(a, it.next())?),

@@ -13,7 +13,8 @@ use origami_robot::master::{
 use origami_robot::plot::{self, Panel, Series, BLUE, RED};
 
 pub struct Options {
-    pub interface: Interface,
+    /// `--me` / `--cs`; unset: Model Exchange for scenarios, Co-Simulation for SSP systems.
+    pub interface: Option<Interface>,
     pub out_dir: PathBuf,
     /// Override every scenario's stop time [s].
     pub stop_time: Option<f64>,
@@ -65,6 +66,7 @@ fn run_scenario(
     o: &Options,
     mut summary: Option<&mut Vec<Value>>,
 ) -> Result<(), String> {
+    let interface = o.interface.unwrap_or(Interface::ModelExchange);
     let mut sc = Scenario::load(file)?;
     if let Some(t) = o.stop_time {
         sc.stop_time = t;
@@ -100,8 +102,8 @@ fn run_scenario(
             &fmu,
             case,
             RunOptions {
-                interface: o.interface,
-                lyapunov: case.lyapunov && o.interface == Interface::ModelExchange,
+                interface,
+                lyapunov: case.lyapunov && interface == Interface::ModelExchange,
                 communication_step: o.step,
                 ..RunOptions::default()
             },
@@ -125,7 +127,7 @@ fn run_scenario(
                 }
             );
         }
-        match o.interface {
+        match interface {
             Interface::ModelExchange => {
                 let s = r.stats;
                 let method = match case.integrator() {
@@ -147,7 +149,7 @@ fn run_scenario(
         }
         // The full spectrum from the tangent dynamics: a second integration, over the window.
         let spectrum =
-            (case.spectrum && o.interface == Interface::ModelExchange && r.failed.is_none())
+            (case.spectrum && interface == Interface::ModelExchange && r.failed.is_none())
                 .then(|| lyapunov::spectrum(&fmu, case, &lyapunov::ROBOT_DYNAMIC_STATES));
         match &spectrum {
             Some(Ok(s)) => {
@@ -365,8 +367,9 @@ fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
         .ok_or("the SSD has no stop time: give --stop-time")?;
     let t0 = ssp.start_time;
     let dt = 0.01_f64.min(stop - t0);
-    let mut sys = ssp.system(&fmus, o.interface)?;
-    let cs = o.interface == Interface::CoSimulation;
+    let interface = o.interface.unwrap_or(Interface::CoSimulation);
+    let mut sys = ssp.system(&fmus, interface)?;
+    let cs = interface == Interface::CoSimulation;
     master::initialize(&mut sys, t0, stop, cs.then_some(1e-6))?;
     let columns: Vec<(String, String)> = ssp
         .exposed
