@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="OrigamiRobot"
-  guid="{07c581e8-fbff-93b5-d7e2-4f67414b598c}"
+  guid="{69f4029d-dfc6-363a-7ecc-6e666c1307b6}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -54,6 +54,7 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -90,6 +91,7 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
@@ -216,7 +218,7 @@
       causality="output"
       variability="continuous"
       initial="exact">
-      <Real unit="rad" nominal="1.0" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" nominal="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -256,7 +258,7 @@
       causality="output"
       variability="continuous"
       initial="exact">
-      <Real unit="rad/s" nominal="1.0" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" nominal="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable
@@ -306,7 +308,7 @@
       causality="local"
       variability="continuous"
       initial="calculated">
-      <Real unit="rad/s" derivative="10"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="10"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
@@ -376,7 +378,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable
@@ -386,7 +388,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable
@@ -396,7 +398,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
@@ -976,7 +978,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad" min="2.2250738585072014e-308" max="1.5707963267948963" start="0.6981317007977318"/>
+      <Real unit="rad" displayUnit="deg" min="2.2250738585072014e-308" max="1.5707963267948963" start="0.6981317007977318"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable
@@ -1106,7 +1108,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad/s" start="200.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="200.0"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable
@@ -1136,7 +1138,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad/s" start="300.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="300.0"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable
@@ -1146,7 +1148,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable

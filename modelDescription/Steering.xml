@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Steering"
-  guid="{8b27c94d-27e8-f0f2-f67c-dc3d1f3c5457}"
+  guid="{2aabc97a-fad4-1ef7-9591-b00983372965}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -66,9 +66,11 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -113,7 +115,7 @@
       description="Heading of the robot (counter-clockwise, unwrapped)"
       causality="input"
       variability="continuous">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable
@@ -231,7 +233,7 @@
       causality="output"
       variability="discrete"
       initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable
@@ -241,7 +243,7 @@
       causality="output"
       variability="discrete"
       initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable
@@ -251,7 +253,7 @@
       causality="output"
       variability="discrete"
       initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable
@@ -431,7 +433,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad" min="2.2250738585072014e-308" start="0.7"/>
+      <Real unit="rad" displayUnit="deg" min="2.2250738585072014e-308" start="0.7"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable
@@ -441,7 +443,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad" min="0.0" start="0.05"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable
@@ -451,7 +453,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.15"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable
@@ -531,7 +533,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad/s" min="2.2250738585072014e-308" start="0.4"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="2.2250738585072014e-308" start="0.4"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Terrain"
-  guid="{f13387a4-c835-7231-b197-3d5b0a56695b}"
+  guid="{1c3c6c5e-23ce-38d1-75ea-b0d1c6c8b844}"
   description="Soil patches of the origami-wheel robot&apos;s floor: the paper&apos;s soil force on a wheel while its contact point is on a patch (Fonseca &amp; Savi 2020, Figs. 14-18)"
   author="The origami_robot developers"
   version="0.1.0"
@@ -47,9 +47,11 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -173,7 +175,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad/s" start="200.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="200.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -203,7 +205,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad/s" start="300.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="300.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable
@@ -213,7 +215,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable

@@ -452,3 +452,55 @@ fn initial_unknowns_name_their_dependencies() {
         }
     }
 }
+
+/// Angles and angular rates are shown in degrees, temperatures in degrees Celsius: every Real
+/// of unit rad, rad/s or K (both versions, every FMU) names the display unit, and the unit
+/// definition converts by the right factor and offset (display = factor * value + offset).
+#[test]
+fn angles_show_in_degrees_and_temperatures_in_celsius() {
+    let expected = [
+        ("rad", "deg", 180.0 / std::f64::consts::PI, 0.0),
+        ("rad/s", "deg/s", 180.0 / std::f64::consts::PI, 0.0),
+        ("K", "degC", 1.0, -273.15),
+    ];
+    let mut checked = 0;
+    for (id, xml, _) in models().into_iter().chain(models3()) {
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        for (unit, display, factor, offset) in expected {
+            let used: Vec<_> = doc
+                .descendants()
+                .filter(|n| n.is_element() && n.attribute("unit") == Some(unit))
+                .filter(|n| n.tag_name().name() != "Unit")
+                .collect();
+            if used.is_empty() {
+                continue;
+            }
+            for n in &used {
+                assert_eq!(
+                    n.attribute("displayUnit"),
+                    Some(display),
+                    "{id}: {unit} variable"
+                );
+                checked += 1;
+            }
+            let def = doc
+                .descendants()
+                .find(|n| n.has_tag_name("Unit") && n.attribute("name") == Some(unit))
+                .unwrap_or_else(|| panic!("{id}: no Unit {unit}"));
+            let d = def
+                .children()
+                .find(|c| c.has_tag_name("DisplayUnit"))
+                .unwrap_or_else(|| panic!("{id}: {unit} has no DisplayUnit"));
+            assert_eq!(d.attribute("name"), Some(display));
+            let num =
+                |a: &str, default: f64| d.attribute(a).map_or(default, |v| v.parse().unwrap());
+            assert_eq!(
+                (num("factor", 1.0), num("offset", 0.0)),
+                (factor, offset),
+                "{id} {unit}"
+            );
+        }
+    }
+    // The robot's Phi, Phi_dot, theta, alpha_0 and rates, every temperature of every FMU.
+    assert!(checked >= 30, "{checked}");
+}

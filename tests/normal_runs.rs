@@ -11,7 +11,7 @@ use origami_robot::packaging::build_fmu;
 
 mod common;
 
-/// Every FMU of the project (`packaging::FMUS`), packed once into `target/fmu-normal-runs/`.
+/// The four FMUs of the closed loops (robot, heater, controller, terrain), packed once into `target/fmu-normal-runs/`.
 fn dir() -> &'static PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {

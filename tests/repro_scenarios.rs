@@ -1,5 +1,5 @@
 //! The reproduction's scenario files and regimes, through the packaged FMU and the crate's
-//! master (the same code as `cargo run --release --example reproduce`).
+//! master (the same code as `scripts/reproduce` (the `reproduce` binary)).
 //!
 //! * every file in `scenarios/` loads, and a 0.5 s prefix of its first case runs through the FMU;
 //! * with the calibrated parameters (scenarios/calibration.toml: speed mode 2 m/s, 288 K, soil
@@ -10,15 +10,15 @@
 //!   is periodic (in at least 4 of 5).
 #![allow(dead_code)]
 
-#[path = "../examples/reproduce/calibrate.rs"]
+#[path = "../src/bin/reproduce/calibrate.rs"]
 mod calibrate;
-#[path = "../examples/reproduce/contact.rs"]
+#[path = "../src/bin/reproduce/contact.rs"]
 mod contact;
-#[path = "../examples/reproduce/diag.rs"]
+#[path = "../src/bin/reproduce/diag.rs"]
 mod diag;
-#[path = "../examples/reproduce/figures.rs"]
+#[path = "../src/bin/reproduce/figures.rs"]
 mod figures;
-#[path = "../examples/reproduce/sim.rs"]
+#[path = "../src/bin/reproduce/sim.rs"]
 mod sim;
 
 use std::path::PathBuf;

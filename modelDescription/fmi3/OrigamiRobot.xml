@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="OrigamiRobot"
-  instantiationToken="{04655e73-e484-80bd-ab8c-7d5d98671a5f}"
+  instantiationToken="{4c357ad0-7d69-985a-e58d-6a0e82323b09}"
   description="Origami-wheel robot of Fonseca &amp; Savi (2020): two deformable waterbomb wheels with SMA actuators on a rigid chassis"
   author="The origami_robot developers"
   version="0.1.0"
@@ -59,6 +59,7 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -95,6 +96,7 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
@@ -231,6 +233,7 @@
       variability="continuous"
       initial="exact"
       unit="rad"
+      displayUnit="deg"
       nominal="1.0"
       start="0.0"/>
     <Float64
@@ -271,6 +274,7 @@
       variability="continuous"
       initial="exact"
       unit="rad/s"
+      displayUnit="deg/s"
       nominal="1.0"
       start="0.0"/>
     <Float64
@@ -319,6 +323,7 @@
       variability="continuous"
       initial="calculated"
       unit="rad/s"
+      displayUnit="deg/s"
       derivative="9"/>
     <Float64
       name="der(R_A)"
@@ -381,7 +386,8 @@
       causality="output"
       variability="continuous"
       initial="calculated"
-      unit="rad"/>
+      unit="rad"
+      displayUnit="deg"/>
     <Float64
       name="omega_A"
       valueReference="26"
@@ -389,7 +395,8 @@
       causality="output"
       variability="continuous"
       initial="calculated"
-      unit="rad/s"/>
+      unit="rad/s"
+      displayUnit="deg/s"/>
     <Float64
       name="omega_B"
       valueReference="27"
@@ -397,7 +404,8 @@
       causality="output"
       variability="continuous"
       initial="calculated"
-      unit="rad/s"/>
+      unit="rad/s"
+      displayUnit="deg/s"/>
     <Float64
       name="E_kin"
       valueReference="28"
@@ -925,6 +933,7 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      displayUnit="deg"
       min="2.2250738585072014e-308"
       max="1.5707963267948963"
       start="0.6981317007977318"/>
@@ -1036,6 +1045,7 @@
       variability="fixed"
       initial="exact"
       unit="rad/s"
+      displayUnit="deg/s"
       start="200.0"/>
     <Float64
       name="delta2_A"
@@ -1063,6 +1073,7 @@
       variability="fixed"
       initial="exact"
       unit="rad/s"
+      displayUnit="deg/s"
       start="300.0"/>
     <Float64
       name="rho"
@@ -1072,6 +1083,7 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      displayUnit="deg"
       start="0.0"/>
     <Float64
       name="F_A_applied"

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Steering"
-  instantiationToken="{134cc201-8c54-5ca1-d6c0-f3358a461469}"
+  instantiationToken="{460050b8-8bdb-24c8-de89-474df219e683}"
   description="Path-following controller of the origami-wheel robot: steers by heating one wheel&apos;s SMA springs, sampled every T_s, never above T_max"
   author="The origami_robot developers"
   version="0.1.0"
@@ -71,9 +71,11 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -121,6 +123,7 @@
       causality="input"
       variability="continuous"
       unit="rad"
+      displayUnit="deg"
       start="0.0"/>
     <Float64
       name="T_A"
@@ -223,7 +226,8 @@
       causality="output"
       variability="discrete"
       initial="calculated"
-      unit="rad"/>
+      unit="rad"
+      displayUnit="deg"/>
     <Float64
       name="predicted_error"
       valueReference="15"
@@ -231,7 +235,8 @@
       causality="output"
       variability="discrete"
       initial="calculated"
-      unit="rad"/>
+      unit="rad"
+      displayUnit="deg"/>
     <Float64
       name="yaw_rate"
       valueReference="16"
@@ -239,7 +244,8 @@
       causality="output"
       variability="discrete"
       initial="calculated"
-      unit="rad/s"/>
+      unit="rad/s"
+      displayUnit="deg/s"/>
     <Float64
       name="T_s"
       valueReference="17"
@@ -435,6 +441,7 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      displayUnit="deg"
       min="2.2250738585072014e-308"
       start="0.7"/>
     <Float64
@@ -445,6 +452,7 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      displayUnit="deg"
       min="0.0"
       start="0.05"/>
     <Float64
@@ -455,6 +463,7 @@
       variability="fixed"
       initial="exact"
       unit="rad/s"
+      displayUnit="deg/s"
       min="0.0"
       start="0.15"/>
     <Float64
@@ -539,6 +548,7 @@
       variability="fixed"
       initial="exact"
       unit="rad/s"
+      displayUnit="deg/s"
       min="2.2250738585072014e-308"
       start="0.4"/>
     <Float64

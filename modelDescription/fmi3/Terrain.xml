@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Terrain"
-  instantiationToken="{63d326ec-24e1-be36-d79b-7f13f056161a}"
+  instantiationToken="{17add14d-16ab-5bda-25eb-27426faaa205}"
   description="Soil patches of the origami-wheel robot&apos;s floor: the paper&apos;s soil force on a wheel while its contact point is on a patch (Fonseca &amp; Savi 2020, Figs. 14-18)"
   author="The origami_robot developers"
   version="0.1.0"
@@ -52,9 +52,11 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -167,6 +169,7 @@
       variability="fixed"
       initial="exact"
       unit="rad/s"
+      displayUnit="deg/s"
       start="200.0"/>
     <Float64
       name="delta2_A"
@@ -194,6 +197,7 @@
       variability="fixed"
       initial="exact"
       unit="rad/s"
+      displayUnit="deg/s"
       start="300.0"/>
     <Float64
       name="rho"
@@ -203,6 +207,7 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      displayUnit="deg"
       start="0.0"/>
     <Float64
       name="x_min"

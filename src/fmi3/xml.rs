@@ -128,7 +128,7 @@ fn variable<M: FmuModel>(
             if !v.unit.is_empty() {
                 let _ = write!(o, "\n      unit=\"{}\"", xml_escape(v.unit));
                 if let Some(u) = info.units.iter().find(|u| u.name == v.unit) {
-                    if let Some((display, _)) = u.display {
+                    if let Some(display) = u.display.map(|d| d.name) {
                         let _ = write!(o, "\n      displayUnit=\"{display}\"");
                     }
                 }
@@ -228,12 +228,8 @@ pub fn model_description_xml<M: FmuModel>() -> Result<String, ModelError> {
             }
         }
         o.push_str("/>\n");
-        if let Some((name, offset)) = u.display {
-            let _ = writeln!(
-                o,
-                "      <DisplayUnit name=\"{name}\" offset=\"{}\"/>",
-                real_text(offset)
-            );
+        if let Some(d) = u.display {
+            let _ = writeln!(o, "      {}", d.xml_element());
         }
         o.push_str("    </Unit>\n");
     }

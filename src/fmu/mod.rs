@@ -14,6 +14,7 @@ pub use self::policy::{
 };
 pub use self::structure::{dependencies, deps_of, initial_dependencies, DependencyTable};
 pub use self::table::{
-    real_text, unit, Access, ArrayGroup, At, Causality, DefaultExperiment, Defaults, Enumeration,
-    FmuModel, Initial, ModelInfo, Reaction, StructureSample, Unit, Variability, Variable,
+    real_text, unit, Access, ArrayGroup, At, Causality, DefaultExperiment, Defaults, DisplayUnit,
+    Enumeration, FmuModel, Initial, ModelInfo, Reaction, StructureSample, Unit, Variability,
+    Variable, DEG, DEG_C, DEG_PER_S, RAD, RAD_PER_S,
 };

@@ -310,8 +310,51 @@ impl<M: FmuModel> Variable<M> {
     }
 }
 
-/// A unit with its SI base-unit exponents (kg, m, s, K, A, rad) and an optional display unit
-/// (name, offset) with display = value + offset.
+/// A display unit (FMI `DisplayUnit`): display value = factor * value + offset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// Kelvin shown in degrees Celsius.
+pub const DEG_C: DisplayUnit = DisplayUnit {
+    name: "degC",
+    factor: 1.0,
+    offset: -273.15,
+};
+
+/// Radians shown in degrees.
+pub const DEG: DisplayUnit = DisplayUnit {
+    name: "deg",
+    factor: 180.0 / std::f64::consts::PI,
+    offset: 0.0,
+};
+
+/// Radians per second shown in degrees per second.
+pub const DEG_PER_S: DisplayUnit = DisplayUnit {
+    name: "deg/s",
+    factor: 180.0 / std::f64::consts::PI,
+    offset: 0.0,
+};
+
+impl DisplayUnit {
+    /// The `<DisplayUnit .../>` element of both FMI versions' XML (factor 1 and offset 0, the
+    /// defaults, left out).
+    pub fn xml_element(&self) -> String {
+        let mut o = format!("<DisplayUnit name=\"{}\"", self.name);
+        if self.factor != 1.0 {
+            o += &format!(" factor=\"{}\"", real_text(self.factor));
+        }
+        if self.offset != 0.0 {
+            o += &format!(" offset=\"{}\"", real_text(self.offset));
+        }
+        o + "/>"
+    }
+}
+
+/// A unit with its SI base-unit exponents (kg, m, s, K, A, rad) and an optional display unit.
 pub struct Unit {
     pub name: &'static str,
     pub kg: i32,
@@ -320,7 +363,7 @@ pub struct Unit {
     pub k: i32,
     pub a: i32,
     pub rad: i32,
-    pub display: Option<(&'static str, f64)>,
+    pub display: Option<DisplayUnit>,
 }
 
 /// A unit with base-unit exponents (kg, m, s, K, A, rad) and no display unit.
@@ -336,6 +379,18 @@ pub const fn unit(name: &'static str, e: [i32; 6]) -> Unit {
         display: None,
     }
 }
+
+/// Radians, shown in degrees.
+pub const RAD: Unit = Unit {
+    display: Some(DEG),
+    ..unit("rad", [0, 0, 0, 0, 0, 1])
+};
+
+/// Radians per second, shown in degrees per second.
+pub const RAD_PER_S: Unit = Unit {
+    display: Some(DEG_PER_S),
+    ..unit("rad/s", [0, 0, -1, 0, 0, 1])
+};
 
 /// An enumeration type: name, description and items (value, name, description).
 pub struct Enumeration {

@@ -3,7 +3,7 @@
 //! their rates (its outputs `L1_A`, `L1_A_dot`, ...) and its forward speed; the heater returns
 //! the SMA temperatures the robot takes as inputs.
 use crate::fmu::{unit, Access, At, DefaultExperiment, Enumeration, FmuModel, ModelInfo};
-use crate::fmu::{Policy, StructureSample, Unit, Variable, WithPolicy, INVALID_INPUTS_TYPE};
+use crate::fmu::{Policy, StructureSample, Unit, Variable, WithPolicy, DEG_C, INVALID_INPUTS_TYPE};
 use crate::heater::{Heater, HeaterInputs, HeaterOutputs, HeaterParams, Wiring, NX};
 use crate::model::params_check::{
     all_finite, ambient_input, POSITIVE, T_AMB_MAX, T_AMB_MIN, T_SMA_MAX, T_SMA_MIN,
@@ -70,7 +70,7 @@ pub static UNITS: &[Unit] = &[
     unit("m/s", [0, 1, -1, 0, 0, 0]),
     unit("A", [0, 0, 0, 0, 1, 0]),
     Unit {
-        display: Some(("degC", -273.15)),
+        display: Some(DEG_C),
         ..unit("K", [0, 0, 0, 1, 0, 0])
     },
     unit("K/s", [0, 0, -1, 1, 0, 0]),

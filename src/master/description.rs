@@ -289,7 +289,24 @@ impl ModelDescription {
         self.by_name
             .get(name)
             .map(|&i| &self.variables[i])
-            .ok_or_else(|| format!("{} has no variable {name:?}", self.model_name))
+            .ok_or_else(|| {
+                format!(
+                    "{} has no variable {name:?}{}",
+                    self.model_name,
+                    self.did_you_mean(name)
+                )
+            })
+    }
+
+    /// `" (did you mean \"m_G\"?)"` for the variable whose name is closest to `name`
+    /// (Jaro-Winkler similarity at least 0.8), else nothing.
+    pub fn did_you_mean(&self, name: &str) -> String {
+        self.variables
+            .iter()
+            .map(|v| (strsim::jaro_winkler(name, &v.name), v.name.as_str()))
+            .filter(|(s, _)| *s >= 0.8)
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map_or_else(String::new, |(_, n)| format!(" (did you mean {n:?}?)"))
     }
 
     /// The 0-based index of the variable called `name`.
@@ -397,5 +414,18 @@ mod tests {
             let e = ModelDescription::parse(&XML.replace(from, to)).unwrap_err();
             assert!(e.contains(why), "{from} -> {to}: {e}");
         }
+    }
+
+    #[test]
+    fn an_unknown_name_suggests_the_closest_one_when_there_is_one() {
+        let md = ModelDescription::parse(XML).unwrap();
+        assert_eq!(md.variable("der(x)").unwrap().vr, 1);
+        let e = md.variable("der(xx)").unwrap_err();
+        assert!(
+            e.ends_with("has no variable \"der(xx)\" (did you mean \"der(x)\"?)"),
+            "{e}"
+        );
+        let e = md.variable("temperature").unwrap_err();
+        assert!(!e.contains("did you mean"), "{e}");
     }
 }

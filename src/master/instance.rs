@@ -250,8 +250,15 @@ impl<'a> Instance<'a> {
             )
         };
         if c.is_null() {
+            // What the FMU logged on the way is the reason: hand it on with the error.
+            let last = log.last.borrow();
+            let why = if last.is_empty() {
+                " (it logged no reason)".to_string()
+            } else {
+                format!(": {last}")
+            };
             return Err(format!(
-                "fmi2Instantiate of {} returned NULL (see its log)",
+                "fmi2Instantiate of {} returned NULL{why}",
                 md.model_name
             ));
         }

@@ -288,14 +288,50 @@ mod tests {
             e.contains("resources/zeros.bin") && e.contains("more than 1048576 bytes"),
             "{e}"
         );
-        // Within the budget it unpacks.
-        let d = unpack_within(f.path(), "origami-test-", |_| true, 5 << 20).unwrap();
-        assert_eq!(
-            std::fs::metadata(d.path().join("resources/zeros.bin"))
-                .unwrap()
-                .len(),
-            4 << 20
+        // Within the budget it unpacks, and exactly at it too (4 + 4 MiB bytes).
+        for budget in [5 << 20, (4 << 20) + 4] {
+            let d = unpack_within(f.path(), "origami-test-", |_| true, budget).unwrap();
+            assert_eq!(
+                std::fs::metadata(d.path().join("resources/zeros.bin"))
+                    .unwrap()
+                    .len(),
+                4 << 20
+            );
+        }
+        // The budget is for the whole archive: one byte short refuses it.
+        assert!(unpack_within(f.path(), "origami-test-", |_| true, (4 << 20) + 3).is_err());
+        // Two entries, each within the budget, past it together.
+        let g = tempfile::NamedTempFile::new().unwrap();
+        let mut z = zip::ZipWriter::new(g.reopen().unwrap());
+        for name in ["resources/a.bin", "resources/b.bin"] {
+            z.start_file(name, deflate).unwrap();
+            z.write_all(&vec![0u8; 600 << 10]).unwrap();
+        }
+        z.finish().unwrap();
+        let e = unpack_within(g.path(), "origami-test-", |_| true, 1 << 20).unwrap_err();
+        assert!(e.contains("resources/b.bin"), "{e}");
+    }
+
+    #[test]
+    fn an_archive_of_too_many_entries_is_refused() {
+        let entries = |n: usize| {
+            let f = tempfile::NamedTempFile::new().unwrap();
+            let mut z = zip::ZipWriter::new(f.reopen().unwrap());
+            let stored = zip::write::SimpleFileOptions::default()
+                .compression_method(zip::CompressionMethod::Stored);
+            for k in 0..n {
+                z.start_file(format!("resources/{k}"), stored).unwrap();
+            }
+            z.finish().unwrap();
+            f
+        };
+        let e = unpack(entries(MAX_ENTRIES + 1).path(), "origami-test-", |_| false).unwrap_err();
+        assert!(
+            e.contains("more than an FMU or SSP archive may have"),
+            "{e}"
         );
+        // At the limit it is read (nothing kept: no files written).
+        unpack(entries(MAX_ENTRIES).path(), "origami-test-", |_| false).unwrap();
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! The regime of a forced response from its Poincaré samples and its largest Lyapunov
-//! exponent: the one rule the reproduction (`examples/reproduce`) and the runner's summary
+//! exponent: the one rule the reproduction (`src/bin/reproduce`) and the runner's summary
 //! (`origami-robot run --summary`) both use.
 //!
 //! Thresholds (stated once, used everywhere):

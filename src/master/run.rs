@@ -63,6 +63,48 @@ pub fn built_in_forcing(fmu: &Fmu, f: &Forcing) -> bool {
         && SOIL_FORCES.iter().all(|n| declares(n, "input"))
 }
 
+/// Every name `sc` uses (parameters, start values, inputs and profile columns, the recorded
+/// outputs) checked against the FMU's model description, with the closest name suggested.
+pub fn check_names(fmu: &Fmu, sc: &Scenario) -> Result<(), String> {
+    let md = &fmu.md;
+    let sections = [
+        (
+            "[parameters]",
+            sc.parameters
+                .iter()
+                .map(|p| p.0.as_str())
+                .collect::<Vec<_>>(),
+        ),
+        ("[start]", sc.start.iter().map(|p| p.0.as_str()).collect()),
+        (
+            "[inputs] / [profile]",
+            sc.inputs.iter().map(|p| p.0.as_str()).collect(),
+        ),
+        (
+            "outputs",
+            sc.outputs.iter().flatten().map(String::as_str).collect(),
+        ),
+    ];
+    for (section, names) in sections {
+        for n in names {
+            md.variable(n).map_err(|e| format!("{section}: {e}"))?;
+        }
+    }
+    Ok(())
+}
+
+/// [`check_names`], and every value `sc` sets taken by the FMU: the scenario's system is
+/// built (instantiated, set, wired) and dropped, nothing run.
+pub fn check(
+    fmu: &Fmu,
+    terrain: Option<&Fmu>,
+    sc: &Scenario,
+    interface: Interface,
+) -> Result<(), String> {
+    check_names(fmu, sc)?;
+    scenario_system_with(fmu, terrain, sc, interface).map(drop)
+}
+
 /// The component name of the FMU in a scenario's system.
 pub const COMPONENT: &str = "robot";
 

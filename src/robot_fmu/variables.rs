@@ -4,7 +4,9 @@
 //! the documentation. Start values are never written here: they are read from
 //! [`crate::model::RobotParams::default`], [`Robot::default_state`] and [`Inputs::default`].
 use super::{contact_dual, DualPoint, FmuParams, LiftOff, RobotFmu};
-use crate::fmu::{unit, Access, Enumeration, Unit, Variable, INVALID_INPUTS_TYPE};
+use crate::fmu::{
+    unit, Access, Enumeration, Unit, Variable, DEG_C, INVALID_INPUTS_TYPE, RAD, RAD_PER_S,
+};
 use crate::model::params_check::{POSITIVE, T_SMA_MAX, T_SMA_MIN};
 use crate::model::{idx, DriveMode, Outputs, Real, Robot};
 
@@ -64,10 +66,10 @@ pub static UNITS: &[Unit] = &[
     unit("kg", [1, 0, 0, 0, 0, 0]),
     unit("s", [0, 0, 1, 0, 0, 0]),
     Unit {
-        display: Some(("degC", -273.15)),
+        display: Some(DEG_C),
         ..unit("K", [0, 0, 0, 1, 0, 0])
     },
-    unit("rad", [0, 0, 0, 0, 0, 1]),
+    RAD,
     unit("N", [1, 1, -2, 0, 0, 0]),
     unit("N.m", [1, 2, -2, 0, 0, 0]),
     unit("J", [1, 2, -2, 0, 0, 0]),
@@ -79,7 +81,7 @@ pub static UNITS: &[Unit] = &[
     unit("N.m.s/rad", [1, 2, -1, 0, 0, -1]),
     unit("m/s", [0, 1, -1, 0, 0, 0]),
     unit("m/s2", [0, 1, -2, 0, 0, 0]),
-    unit("rad/s", [0, 0, -1, 0, 0, 1]),
+    RAD_PER_S,
     unit("rad/s2", [0, 0, -2, 0, 0, 1]),
 ];
 

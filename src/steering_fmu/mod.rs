@@ -414,4 +414,55 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn a_valid_memory_passes_the_restore_check_and_each_broken_field_is_named() {
+        let s = SteeringState {
+            samples: 17,
+            waypoint: 2,
+            mode: Mode::Left,
+            phase: [Phase::Open, Phase::Closed],
+            n_unreachable: 1,
+            ..SteeringState::default()
+        };
+        let mut d = [0.0; disc::ND];
+        encode(&s, &mut d[disc::STATE..]);
+        d[disc::WAYPOINT] = 2.0;
+        d[disc::MODE] = 1.0;
+        assert_eq!(disc_problem(&d, 4), None);
+        for (k, bad, what) in [
+            (disc::STATE, 2f64.powi(53) + 2.0, "the sample count"),
+            (disc::STATE, 1.5, "the sample count"),
+            (disc::STATE + 1, 5.0, "the waypoint index"),
+            (disc::STATE + 4, 6.0, "the mode"),
+            (disc::STATE + 5, -1.0, "the phase of wheel A"),
+            (disc::STATE + 27, f64::NAN, "the current-too-low flag"),
+            (disc::MODE, 0.5, "the held mode output"),
+            (disc::CURRENT_TOO_LOW, 2.0, "the held current-too-low flag"),
+        ] {
+            let mut e = d;
+            e[k] = bad;
+            let m = disc_problem(&e, 4).unwrap_or_else(|| panic!("{what} = {bad} passed"));
+            assert!(m.starts_with(what), "{m}");
+        }
+        // The waypoint bound is the controller's own n_wp.
+        assert!(disc_problem(&d, 1).is_some_and(|m| m.starts_with("the waypoint index")));
+    }
+
+    #[test]
+    fn the_policy_is_the_fmus_own_parameters() {
+        use crate::fmu::{FmuModel, InvalidInputs, Policy};
+        let p = FmuParams {
+            policy: Policy {
+                invalid_inputs: InvalidInputs::Hold,
+                max_steps: 7,
+            },
+            ..FmuParams::default()
+        };
+        let got = <SteeringFmu as FmuModel>::policy(&p);
+        assert_eq!(
+            (got.invalid_inputs, got.max_steps),
+            (InvalidInputs::Hold, 7)
+        );
+    }
 }

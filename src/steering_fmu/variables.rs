@@ -1,6 +1,9 @@
 //! The one variable table of the steering controller FMU.
 use super::{disc, FmuParams, SteeringFmu};
-use crate::fmu::{unit, Access, ArrayGroup, Enumeration, Unit, Variable, INVALID_INPUTS_TYPE};
+use crate::fmu::{
+    unit, Access, ArrayGroup, Enumeration, Unit, Variable, DEG_C, INVALID_INPUTS_TYPE, RAD,
+    RAD_PER_S,
+};
 use crate::model::params_check::{POSITIVE, T_AMB_MAX, T_AMB_MIN, T_SMA_MAX, T_SMA_MIN};
 use crate::model::Real;
 use crate::steering::N_WP_MAX;
@@ -15,13 +18,13 @@ pub static UNITS: &[Unit] = &[
     unit("A2/K", [0, 0, 0, -1, 2, 0]),
     unit("A2/(K.s)", [0, 0, -1, -1, 2, 0]),
     Unit {
-        display: Some(("degC", -273.15)),
+        display: Some(DEG_C),
         ..unit("K", [0, 0, 0, 1, 0, 0])
     },
     unit("K/rad", [0, 0, 0, 1, 0, -1]),
     unit("K/s", [0, 0, -1, 1, 0, 0]),
-    unit("rad", [0, 0, 0, 0, 0, 1]),
-    unit("rad/s", [0, 0, -1, 0, 0, 1]),
+    RAD,
+    RAD_PER_S,
 ];
 
 pub static ENUMERATIONS: &[Enumeration] = &[INVALID_INPUTS_TYPE];

@@ -1,6 +1,6 @@
 //! The one variable table of the terrain FMU.
 use super::{DualPoint, FmuParams, TerrainFmu, TerrainOutputs};
-use crate::fmu::{unit, Access, ArrayGroup, Unit, Variable};
+use crate::fmu::{unit, Access, ArrayGroup, Unit, Variable, RAD, RAD_PER_S};
 use crate::model::Real;
 use crate::terrain::N_PATCH_MAX;
 
@@ -10,8 +10,8 @@ pub static UNITS: &[Unit] = &[
     unit("1", [0, 0, 0, 0, 0, 0]),
     unit("m", [0, 1, 0, 0, 0, 0]),
     unit("N", [1, 1, -2, 0, 0, 0]),
-    unit("rad", [0, 0, 0, 0, 0, 1]),
-    unit("rad/s", [0, 0, -1, 0, 0, 1]),
+    RAD,
+    RAD_PER_S,
 ];
 
 /// Value reference of `x_min[1]`, the first patch entry (after the other variables).

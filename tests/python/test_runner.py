@@ -289,3 +289,53 @@ def test_an_ssp_system_runs_in_co_simulation_unless_told_otherwise(rust_runner, 
         if not flags:
             assert "Co-Simulation" in r.stdout and "Model Exchange" not in r.stdout, r.stdout
     assert csv["default"] == csv["cs"] != csv["me"]
+
+
+@pytest.mark.parametrize("typo, expect", [
+    ('outputs = ["x_G", "R_AA"]', '"R_AA" (did you mean "R_A"?)'),
+    ('[parameters]\nm_Gg = 0.1', '"m_Gg" (did you mean "m_G"?)'),
+    ('[inputs]\nT_AA = 300.0', '"T_AA" (did you mean "T_A"?)'),
+    ('[start]\nvv = 2.0', '"vv"'),
+    ('[parameters]\nm_G = -1.0', "m_G"),
+])
+def test_a_wrong_name_or_value_is_refused_before_anything_runs_or_is_written(rust_runner, tmp_path, typo, expect):
+    """Every name and value of a scenario is checked against the FMU before the first case
+    runs: nothing is written (an earlier result in the folder survives), the message names
+    the culprit and suggests the closest name."""
+    sc = tmp_path / "typo.toml"
+    sc.write_text('name = "typo"\nstop_time = 1.0\noutput_interval = 0.1\nrtol = 1e-6\natol = 1e-8\n' + typo + "\n")
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "typo.csv").write_text("earlier result\n")
+    r = subprocess.run([str(rust_runner), "run", str(sc), "--out", str(out)], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode != 0
+    assert expect in r.stderr, r.stderr
+    assert "integrator" not in r.stdout and "wrote" not in r.stdout, r.stdout
+    assert (out / "typo.csv").read_text() == "earlier result\n"
+    assert sorted(p.name for p in out.iterdir()) == ["typo.csv"]
+
+
+def test_an_ssp_run_has_its_summary_record_and_the_robot_radii(rust_runner, tmp_path):
+    """`run X.ssp --summary` records the system run like a scenario's (it wrote `"runs": []`),
+    the CSV and the plot carry the robot's radii beside the system's connectors, and
+    `--summary-only` writes no CSV or SVG."""
+    ssp = ROOT / "target" / "systems" / "OpenLoopFig11.ssp"
+    summary = tmp_path / "s.json"
+    r = subprocess.run([str(rust_runner), "run", str(ssp), "--stop-time", "5", "--summary", str(summary),
+                        "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    import json
+    (rec,) = json.loads(summary.read_text())["runs"]
+    assert rec["status"] == "ok" and rec["interface"] == "CoSimulation" and rec["t_end"] == pytest.approx(5.0)
+    csv = np.genfromtxt(tmp_path / "out" / "OpenLoopFig11.csv", delimiter=",", names=True)
+    for c in ("x_G", "y_G", "R_A", "R_B", "T_A", "I_A"):
+        assert rec["final"][c] == pytest.approx(csv[c][-1], rel=1e-12, abs=1e-15), c
+    # Wheel A closes while heated (Fig. 11): its radius drops by centimetres; B stays open.
+    assert rec["stats"]["R_A"]["max"] - rec["stats"]["R_A"]["min"] > 0.02
+    assert rec["stats"]["R_B"]["max"] - rec["stats"]["R_B"]["min"] < 1e-3
+    only = tmp_path / "only"
+    r = subprocess.run([str(rust_runner), "run", str(ssp), "--stop-time", "1", "--summary", str(tmp_path / "t.json"),
+                        "--summary-only", "--out", str(only)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert not only.exists() or not any(only.iterdir())

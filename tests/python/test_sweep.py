@@ -163,7 +163,8 @@ def test_the_command_line_and_the_runner_summary(spec_file, tmp_path, rust_runne
     out = tmp_path / "cli.csv"
     r = subprocess.run([sys.executable, "-m", "tools.sweep", str(spec_file), "--out", str(out),
                         "--serial"], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert r.returncode == 0, r.stdout + r.stderr
+    # Two points are refused by the FMU: in the table, and the exit status says so.
+    assert r.returncode == 1, r.stdout + r.stderr
     assert "6 points: ran 6, reused 0" in r.stdout and "2 failed" in r.stdout
     assert out.read_text().splitlines()[0].startswith('"point","index","forcing.delta2_A"')
     # The runner's summary on its own: a sweep scenario gives one record per case.
@@ -176,6 +177,34 @@ def test_the_command_line_and_the_runner_summary(spec_file, tmp_path, rust_runne
     assert [run["case"] for run in runs] == [1, 2] and runs[0]["sweep_key"] == "rho"
     assert all(run["status"] == "ok" for run in runs)
     assert set(runs[0]["stats"]["R_A"]) == {"min", "max", "mean"}
+
+
+@pytest.mark.parametrize("edit, why", [
+    (('"max:T_B"', '"max:T_BB"'), "output 'max:T_BB': the runs record no column 'T_BB' (did you mean 'T_B'?)"),
+    (("parameters.m_G", "parameters.m_GG"), 'has no variable "m_GG" (did you mean "m_G"?)'),
+])
+def test_a_misspelt_name_stops_the_sweep_before_any_point_runs(tmp_path, rust_runner, edit, why):
+    spec = tmp_path / "typo.toml"
+    spec.write_text(SPEC.replace(*edit))
+    out = tmp_path / "typo.csv"
+    t0 = time.perf_counter()
+    r = subprocess.run([sys.executable, "-m", "tools.sweep", str(spec), "--out", str(out)],
+                       cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert why in r.stderr, r.stderr
+    assert not out.exists() and "points: ran" not in r.stdout
+    # No cluster was started for it.
+    assert time.perf_counter() - t0 < 30 and "distributed" not in r.stderr
+
+
+def test_a_clean_dask_run_exits_zero_and_quietly(tmp_path, rust_runner):
+    spec = tmp_path / "clean.toml"
+    spec.write_text(SPEC.replace("[0.1, 0.2, -1.0]", "[0.1]"))
+    r = subprocess.run([sys.executable, "-m", "tools.sweep", str(spec), "--out", str(tmp_path / "c.csv")],
+                       cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "2 points: ran 2, reused 0" in r.stdout and "0 failed" in r.stdout
+    assert "Traceback" not in r.stderr and "Error" not in r.stderr, r.stderr
 
 
 def test_spec_errors_are_named(tmp_path):

@@ -28,7 +28,10 @@ forcing, analysis, or a top-level key of the scenario (stop_time, rtol, ...).
 Each point is the base scenario with its overrides, written as TOML into a temporary folder
 and run by `origami-robot run --no-build --summary-only --summary`; a point that fails (a
 parameter the FMU refuses, a Discard the integrator cannot get past, a runner that crashes
-or times out) is a row with status "error" and the message, and the sweep goes on.
+or times out) is a row with status "error" and the message, and the sweep goes on. Before
+any point runs, the first point is run over one output interval: a name the FMU does not have
+or an output the runs do not record stops the sweep there (exit 2), with the closest name.
+The exit status is 1 when points failed (they are in the table), 0 when none did.
 
 The table has one row per point, in the spec's order: `point` (a stable hash of the swept
 values), `index`, one column per swept key, `status`, `message`, `regime`, `section_points`,
@@ -49,9 +52,11 @@ from __future__ import annotations
 
 import argparse
 import copy
+import difflib
 import hashlib
 import itertools
 import json
+import logging
 import os
 import random
 import subprocess
@@ -342,11 +347,46 @@ class Result:
     reused: list[str]
 
 
+def preflight(spec: Spec, runner: str) -> None:
+    """The request checked before any point runs: the first point's scenario through the
+    runner over one output interval. A name the FMU does not have, or an output that run does
+    not record, is an error of the spec (SpecError); a point that fails otherwise (a value the
+    FMU refuses, a discard) is left to be that point's row."""
+    sc = spec.scenario(spec.points[0])
+    dt = float(sc.get("output_interval", 0.01))
+    with tempfile.TemporaryDirectory(prefix="sweep-check-") as d:
+        toml_path = Path(d) / "check.toml"
+        summary = Path(d) / "summary.json"
+        toml_path.write_text(tomli_w.dumps(sc))
+        cmd = [runner, "run", "--no-build", "--summary-only", "--summary", str(summary),
+               "--stop-time", repr(dt), str(toml_path)]
+        try:
+            code, log, _ = _run(cmd, Path(d) / "log.txt", max(spec.timeout, 60.0))
+        except (subprocess.TimeoutExpired, OSError) as e:
+            raise SpecError(f"cannot check the spec with {runner}: {e}") from None
+        if not summary.is_file():
+            tail = " | ".join(log.strip().splitlines()[-3:])
+            raise SpecError(f"the runner wrote no summary for the first point (exit {code}): {tail}")
+        rec = json.loads(summary.read_text())["runs"][0]
+    message = rec.get("message") or ""
+    if rec["status"] != "ok" and "has no variable" in message:
+        raise SpecError(f"the first point: {message}")
+    if rec["status"] == "ok":
+        columns = set(rec["final"])
+        for o in spec.outputs:
+            col = o.rpartition(":")[2]
+            if col not in columns:
+                near = difflib.get_close_matches(col, sorted(columns), n=1)
+                hint = f" (did you mean {near[0]!r}?)" if near else ""
+                raise SpecError(f"output {o!r}: the runs record no column {col!r}{hint}")
+
+
 def run_sweep(spec: Spec, out: str | Path, *, workers: int = 2, scheduler: str | None = None,
               serial: bool = False, keep_failed: bool = False, runner: str | Path = RUNNER,
               progress_display: bool = True) -> Result:
     out = Path(out)
     runner = str(runner)
+    preflight(spec, runner)
     old = {r["point"]: r for r in read_table(out, spec) if r.get("spec") == spec.digest}
     rows, todo, reused = {}, [], []
     for i, p in enumerate(spec.points):
@@ -420,6 +460,9 @@ def run_sweep(spec: Spec, out: str | Path, *, workers: int = 2, scheduler: str |
                 progress(futures)
             collector.join()
         finally:
+            # A clean shutdown: the workers' comms closing under them is not news.
+            for name in ("distributed", "tornado"):
+                logging.getLogger(name).setLevel(logging.CRITICAL)
             client.close()
             if cluster is not None:
                 cluster.close()
@@ -441,15 +484,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--runner", default=str(RUNNER),
                     help="the origami-robot binary as the workers see it (default: this project's)")
     a = ap.parse_args(argv)
+    t0 = time.perf_counter()
     try:
         spec = Spec.load(a.spec)
+        r = run_sweep(spec, a.out, workers=a.workers, scheduler=a.scheduler, serial=a.serial,
+                      keep_failed=a.keep_failed, runner=a.runner)
     except (SpecError, OSError, tomllib.TOMLDecodeError) as e:
         print(f"sweep: {e}", file=sys.stderr)
         return 2
-    t0 = time.perf_counter()
-    r = run_sweep(spec, a.out, workers=a.workers, scheduler=a.scheduler, serial=a.serial,
-                  keep_failed=a.keep_failed, runner=a.runner)
     failed = sum(row["status"] != "ok" for row in r.rows)
     print(f"{len(r.rows)} points: ran {len(r.executed)}, reused {len(r.reused)} from {a.out}; "
           f"{failed} failed; {time.perf_counter() - t0:.2f} s")
-    return 0
+    # Failed points are in the table with their messages; the exit status says there are some.
+    return 1 if failed else 0

@@ -39,7 +39,7 @@ pub fn run_file(file: &Path, o: &Options, summary: Option<&mut Vec<Value>>) -> R
         std::fs::create_dir_all(&o.out_dir).map_err(|e| format!("{}: {e}", o.out_dir.display()))?;
     }
     match file.extension().and_then(|e| e.to_str()) {
-        Some("ssp") => run_ssp(file, o),
+        Some("ssp") => run_ssp(file, o, summary),
         Some("toml") => match summary {
             None => run_scenario(file, o, None),
             Some(records) => {
@@ -85,6 +85,20 @@ fn run_scenario(
     let mut cases = sc.cases();
     if let Some(n) = o.cases {
         cases.truncate(n.max(1));
+    }
+    // Before any case runs or any file is written (a typo must not cost a run or overwrite
+    // earlier results): every case's names, and for a single run its values too (a sweep's
+    // case with a value the FMU refuses is that case's failure, recorded with the others).
+    for (value, case) in &cases {
+        let checked = if cases.len() == 1 {
+            master::run::check(&fmu, None, case, interface)
+        } else {
+            master::run::check_names(&fmu, case)
+        };
+        checked.map_err(|e| match &sc.sweep {
+            Some(s) => format!("case {} = {value}: {e}", s.key),
+            None => e,
+        })?;
     }
     let n = cases.len();
     let mut failed = 0;
@@ -209,20 +223,7 @@ fn record(
     r: &master::Run,
 ) -> Value {
     let tr = &r.trajectory;
-    let mut finals = Map::new();
-    let mut stats = Map::new();
-    for (i, name) in tr.names.iter().enumerate() {
-        let col = || tr.rows.iter().map(|row| row[i]);
-        let n = tr.rows.len();
-        let last = tr.rows.last().map_or(f64::NAN, |row| row[i]);
-        finals.insert(name.clone(), json!(last));
-        if n > 0 {
-            let min = col().fold(f64::INFINITY, f64::min);
-            let max = col().fold(f64::NEG_INFINITY, f64::max);
-            let mean = col().sum::<f64>() / n as f64;
-            stats.insert(name.clone(), json!({"min": min, "max": max, "mean": mean}));
-        }
-    }
+    let (finals, stats) = column_stats(tr);
     let (regime, points) = if r.failed.is_some() || r.sections.is_empty() {
         ("unknown".to_string(), None)
     } else {
@@ -259,6 +260,25 @@ fn record(
         "do_steps": r.do_steps,
         "wall_time": r.wall.as_secs_f64(),
     })
+}
+
+/// The last value and the min, max and mean of every column of `tr`.
+fn column_stats(tr: &Trajectory) -> (Map<String, Value>, Map<String, Value>) {
+    let mut finals = Map::new();
+    let mut stats = Map::new();
+    for (i, name) in tr.names.iter().enumerate() {
+        let col = || tr.rows.iter().map(|row| row[i]);
+        let n = tr.rows.len();
+        let last = tr.rows.last().map_or(f64::NAN, |row| row[i]);
+        finals.insert(name.clone(), json!(last));
+        if n > 0 {
+            let min = col().fold(f64::INFINITY, f64::min);
+            let max = col().fold(f64::NEG_INFINITY, f64::max);
+            let mean = col().sum::<f64>() / n as f64;
+            stats.insert(name.clone(), json!({"min": min, "max": max, "mean": mean}));
+        }
+    }
+    (finals, stats)
 }
 
 /// The spectrum's fields of a summary record (null when not asked for).
@@ -355,8 +375,16 @@ fn summary_text(tr: &Trajectory) -> Result<(), String> {
 /// An SSP system: Co-Simulation at a fixed communication step (`--step`, default the step the
 /// archive proposes, else 0.01 s), or every FMU's Model Exchange interface in one integrator
 /// (`--me`).
-fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
-    let ssp = Ssp::read(file)?;
+fn run_ssp(file: &Path, o: &Options, summary: Option<&mut Vec<Value>>) -> Result<(), String> {
+    let ssp = match Ssp::read(file) {
+        Ok(s) => s,
+        Err(e) => {
+            if let Some(records) = summary {
+                records.push(error_record(file, &e));
+            }
+            return Err(e);
+        }
+    };
     let mut fmus = ssp.load_fmus()?;
     for f in &mut fmus {
         f.strict = o.strict;
@@ -371,11 +399,25 @@ fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
     let mut sys = ssp.system(&fmus, interface)?;
     let cs = interface == Interface::CoSimulation;
     master::initialize(&mut sys, t0, stop, cs.then_some(1e-6))?;
-    let columns: Vec<(String, String)> = ssp
+    let mut columns: Vec<(String, String)> = ssp
         .exposed
         .iter()
         .map(|(path, name)| (name.clone(), path.clone()))
         .collect();
+    // The wheel radii of a component that has them (the robot's), for the plot and the
+    // summary, when the system does not expose them.
+    if !columns.is_empty() {
+        for name in ["R_A", "R_B"] {
+            let owner = ssp
+                .components
+                .iter()
+                .zip(&fmus)
+                .find(|(_, f)| f.md.variable(name).is_ok_and(|v| v.causality == "output"));
+            if let Some((c, _)) = owner.filter(|_| columns.iter().all(|(n, _)| n != name)) {
+                columns.push((name.to_string(), format!("{}.{name}", c.name)));
+            }
+        }
+    }
     let mut rec = if columns.is_empty() {
         Recorder::all(&sys)
     } else {
@@ -425,16 +467,38 @@ fn run_ssp(file: &Path, o: &Options) -> Result<(), String> {
         r
     };
     let tr = rec.trajectory;
-    let csv = o.out_dir.join(format!("{}.csv", ssp.name));
-    std::fs::write(&csv, tr.csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
-    let svg = o.out_dir.join(format!("{}.svg", ssp.name));
-    plot::save(&svg, &robot_figure(&ssp.name, &tr))?;
-    println!(
-        "system {} to t = {stop} s in {:.3} s",
-        ssp.name,
-        wall.elapsed().as_secs_f64()
-    );
+    let wall = wall.elapsed().as_secs_f64();
+    if let Some(records) = summary {
+        let (finals, stats) = column_stats(&tr);
+        let message = result.as_ref().err().cloned();
+        records.push(json!({
+            "file": file.display().to_string(),
+            "scenario": ssp.name,
+            "label": ssp.name,
+            "case": 1,
+            "sweep_key": Value::Null,
+            "sweep_value": Value::Null,
+            "interface": if cs { "CoSimulation" } else { "ModelExchange" },
+            "status": if message.is_some() { "error" } else { "ok" },
+            "message": message,
+            "stop_time": stop,
+            "t_end": tr.rows.last().map_or(t0, |row| row[0]),
+            "final": finals,
+            "stats": stats,
+            "lyapunov": Value::Null,
+            "spectrum": Value::Null,
+            "regime": "unknown",
+            "wall_time": wall,
+        }));
+    }
+    println!("system {} to t = {stop} s in {wall:.3} s", ssp.name);
     summary_text(&tr)?;
-    println!("  wrote {} and {}", csv.display(), svg.display());
+    if !o.no_files {
+        let csv = o.out_dir.join(format!("{}.csv", ssp.name));
+        std::fs::write(&csv, tr.csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
+        let svg = o.out_dir.join(format!("{}.svg", ssp.name));
+        plot::save(&svg, &robot_figure(&ssp.name, &tr))?;
+        println!("  wrote {} and {}", csv.display(), svg.display());
+    }
     result
 }

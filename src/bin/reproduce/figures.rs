@@ -30,7 +30,7 @@ impl Ctx<'_> {
     pub fn save(&self, name: &str, svg: &str) -> Result<String, String> {
         let p = self.out.join(format!("{name}.svg"));
         svg::save(&p, svg)?;
-        Ok(format!("figure: docs/figures/{name}.svg\n"))
+        Ok(format!("figure: {}\n", p.display()))
     }
 }
 

@@ -3,14 +3,14 @@
 //! ([`origami_robot::master`]) and draws the figures with [`origami_robot::plot`].
 //!
 //! ```text
-//! cargo run --release --example reproduce -- all        # every figure into docs/figures/
-//! cargo run --release --example reproduce -- quick      # shorter runs, coarser sweeps
-//! cargo run --release --example reproduce -- fig11 fig25 ...   # some figures
-//! cargo run --release --example reproduce -- calibrate  # the xi scan (through the FMU)
-//! cargo run --release --example reproduce -- map [quick] # the unknown parameters vs the claims
+//! cargo run --release --features reproduce --bin reproduce -- all     # every figure
+//! cargo run --release --features reproduce --bin reproduce -- quick   # shorter runs, coarser sweeps
+//! cargo run --release --features reproduce --bin reproduce -- fig11 fig25 ...   # some figures
+//! cargo run --release --features reproduce --bin reproduce -- calibrate  # the xi scan
+//! cargo run --release --features reproduce --bin reproduce -- map [quick] # the unknown parameters
 //! ```
 //! Options: `--fmu PATH` (default target/fmu/OrigamiRobot.fmu), `--out DIR` (default
-//! docs/figures).
+//! target/figures; `scripts/reproduce` writes the committed docs/figures/).
 mod calibrate;
 mod contact;
 mod diag;
@@ -23,6 +23,12 @@ use std::path::PathBuf;
 use origami_robot::master::{Fmu, Scenario};
 use std::process::ExitCode;
 use std::time::Instant;
+
+const USAGE: &str = "\
+usage: reproduce [--fmu FMU] [--out DIR] TARGET...
+  TARGET: all | quick | calibrate [xi ...] | map [quick] | contact | a figure (fig11, fig12, ...)
+  --fmu  the robot FMU (default target/fmu/OrigamiRobot.fmu)
+  --out  where the figures go (default target/figures; scripts/reproduce: docs/figures)";
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -41,7 +47,8 @@ fn main() -> ExitCode {
 
 fn real_main(args: &[String]) -> Result<(), String> {
     let mut fmu_path = root().join("target/fmu/OrigamiRobot.fmu");
-    let mut out = root().join("docs/figures");
+    // The committed figures are rewritten only when asked (`--out docs/figures`).
+    let mut out = root().join("target/figures");
     let mut targets: Vec<String> = vec![];
     #[allow(clippy::while_let_on_iterator)]
     let mut it = args.iter();
@@ -49,7 +56,11 @@ fn real_main(args: &[String]) -> Result<(), String> {
         match a.as_str() {
             "--fmu" => fmu_path = PathBuf::from(it.next().ok_or("--fmu needs a path")?),
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
-            s if s.starts_with("--") => return Err(format!("unknown option {s}")),
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return Ok(());
+            }
+            s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
             s => targets.push(s.to_string()),
         }
     }
