@@ -8,9 +8,10 @@ this module compares with the runner). All reach their stop time and agree.
 fmpy's runs of a scenario are set up from the scenario file: its parameters, start values and
 constant inputs as start values, its temperature profile as fmpy's input table, the built-in
 soil force of `where = "always"` as the FMU's parameters, the asymmetry added to R_A's start.
-Scenarios on soil patches (fig14, fig19: a terrain beside the robot, which simulate_fmu cannot
-couple) and the plateau sweep (fig13_plateau: a sweep that moves profile points) are run by the
-runner only; the archive ClosedLoopPatches.ssp is the terrain's run through fmpy.
+The first case of a sweep is the one run (a plateau sweep's first case moves the profile
+points after the plateau, as the runner does). Scenarios on soil patches (fig14, fig19: a
+terrain beside the robot, which simulate_fmu cannot couple) are run by the runner only; the
+archive ClosedLoopPatches.ssp is the terrain's run through fmpy.
 
 How close fmpy comes: fmpy holds every input between its output points (its CVode right-hand
 side and its Co-Simulation loop set inputs at the output grid only), and its CVode runs at
@@ -35,7 +36,7 @@ from conftest import ROOT
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.toml"))
 SYSTEMS = sorted((ROOT / "target" / "systems").glob("*.ssp"))
 # Not run through fmpy (module docstring).
-RUNNER_ONLY = {"fig14", "fig19", "fig13_plateau"}
+RUNNER_ONLY = {"fig14", "fig19"}
 # The 400 phases of fig23 in Co-Simulation: the first 20 (all 400 run in Model Exchange).
 CS_CASES = {"fig23": 20}
 
@@ -111,11 +112,18 @@ def fmpy_setup(sc: dict):
         start |= {k: forcing[k] for k in ("delta1", "omega1", "omega2", "delta2_A", "delta2_B", "rho")
                   if k in forcing}
     sweep = sc.get("sweep")
+    prof = dict(sc["profile"]) if "profile" in sc else None
     if sweep is not None:
         first = sweep["values"][0] if "values" in sweep else sweep["linspace"][0]
-        keys = [k for k in ("delta2_A", "delta2_B") if sweep["key"] == "delta2"] or [sweep["key"]]
-        for k in keys:
-            start[k] = first
+        if sweep["key"] == "plateau":
+            # The plateau from point k to k + 1 gets the case's length; later points shift.
+            k, t = sweep["plateau_index"], list(prof["time"])
+            shift = first - (t[k + 1] - t[k])
+            prof["time"] = t[:k + 1] + [x + shift for x in t[k + 1:]]
+        else:
+            keys = [k for k in ("delta2_A", "delta2_B") if sweep["key"] == "delta2"] or [sweep["key"]]
+            for k in keys:
+                start[k] = first
     asymmetry = sc.get("analysis", {}).get("asymmetry", 0.0)
     if asymmetry:
         from fmpy import read_model_description
@@ -124,7 +132,6 @@ def fmpy_setup(sc: dict):
         r_a = next(float(v.start) for v in md.modelVariables if v.name == "R_A")
         start["R_A"] = r_a + asymmetry
     signal = None
-    prof = sc.get("profile")
     if prof is not None:
         names = [k for k in prof if k != "time"]
         signal = np.array(list(zip(prof["time"], *(prof[k] for k in names))),
