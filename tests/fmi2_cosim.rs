@@ -61,7 +61,7 @@ impl Cs {
             let ignore = 1;
             assert_eq!(fmi2SetInteger(c, &vr("lift_off"), 1, &ignore), fmi2OK);
             for (n, v) in params {
-                if *n == "drive_mode" || *n == "lift_off" {
+                if ["drive_mode", "lift_off", "max_steps"].contains(n) {
                     assert_eq!(fmi2SetInteger(c, &vr(n), 1, &(*v as i32)), fmi2OK);
                 } else {
                     assert_eq!(cs.set(n, *v), fmi2OK, "{n}");
@@ -710,4 +710,47 @@ fn a_dop853_state_survives_serialization() {
         assert_eq!(st, fmi2Error);
     }
     assert!(fresh.last().contains("version 3"), "{}", fresh.last());
+}
+
+/// `max_steps` bounds the work of one DoStep: a step that needs more internal steps ends with
+/// fmi2Discard at the last accepted point (fmi2LastSuccessfulTime), the message names the
+/// budget and the state that changes fastest; the state there is the solver's (a run with the
+/// default budget to that time agrees to the tolerance), and the default budget runs the
+/// whole step.
+#[test]
+fn a_step_past_max_steps_is_discarded_at_the_last_accepted_point() {
+    let heated = [
+        ("drive_mode", 2.0),
+        ("v", 2.0),
+        ("v_ref", 2.0),
+        ("T_A", 360.0),
+    ];
+    let budget = [heated.as_slice(), &[("max_steps", 5.0)]].concat();
+    let cs = Cs::new(1e-8, &budget);
+    assert_eq!(cs.step(0.0, 1.0), fmi2Discard);
+    let msg = cs.last();
+    assert!(
+        msg.contains("max_steps = 5") && msg.contains("fastest state"),
+        "{msg}"
+    );
+    let mut reached = f64::NAN;
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(cs.c, fmi2LastSuccessfulTime, &mut reached) },
+        fmi2OK
+    );
+    assert!(reached > 0.0 && reached < 1.0, "{reached}");
+    let x = cs.states();
+    let full = Cs::new(1e-8, &heated);
+    assert_eq!(full.step(0.0, reached), fmi2OK, "{}", full.last());
+    let y = full.states();
+    for i in 0..NX {
+        assert!(
+            (x[i] - y[i]).abs() <= 1e-6 * (1.0 + y[i].abs()),
+            "state {i}: {} vs {}",
+            x[i],
+            y[i]
+        );
+    }
+    let whole = Cs::new(1e-8, &heated);
+    assert_eq!(whole.step(0.0, 1.0), fmi2OK, "{}", whole.last());
 }
