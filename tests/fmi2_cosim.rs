@@ -754,3 +754,74 @@ fn a_step_past_max_steps_is_discarded_at_the_last_accepted_point() {
     let whole = Cs::new(1e-8, &heated);
     assert_eq!(whole.step(0.0, 1.0), fmi2OK, "{}", whole.last());
 }
+
+/// With the built-in soil forcing the outputs depend on time itself: their derivatives add the
+/// explicit time part. The force the equations saw has a closed-form rate,
+/// d/dt [delta1 sin(omega1 t + rho) + delta2_i sin(omega2 t + rho)]; the normal force (a
+/// costly output, through the accelerations) is checked against a difference quotient of the
+/// run itself.
+#[test]
+fn output_derivatives_include_the_forcings_explicit_time_part() {
+    let (d1, w1, d2a, d2b, w2, rho) = (10.0, 200.0, 0.5, 1.5, 300.0, 0.3);
+    let params = [
+        ("drive_mode", 2.0),
+        ("v", 2.0),
+        ("v_ref", 2.0),
+        ("delta1", d1),
+        ("omega1", w1),
+        ("delta2_A", d2a),
+        ("delta2_B", d2b),
+        ("omega2", w2),
+        ("rho", rho),
+    ];
+    let cs = Cs::new(1e-12, &params);
+    let t = 0.05;
+    for k in 0..5 {
+        assert_eq!(cs.step(k as f64 * 0.01, 0.01), fmi2OK, "{}", cs.last());
+    }
+    let names = ["F_A_applied", "F_B_applied", "N_A", "R_A_dot"];
+    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let mut dy = vec![0.0; vrs.len()];
+    unsafe {
+        assert_eq!(
+            fmi2GetRealOutputDerivatives(
+                cs.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                [1; 4].as_ptr(),
+                dy.as_mut_ptr()
+            ),
+            fmi2OK
+        );
+    }
+    let rate = |d2: f64| d1 * w1 * (w1 * t + rho).cos() + d2 * w2 * (w2 * t + rho).cos();
+    for (i, d2) in [(0, d2a), (1, d2b)] {
+        let want = rate(d2);
+        assert!(
+            (dy[i] - want).abs() <= 1e-6 * want.abs().max(1.0),
+            "{}: {} vs {want}",
+            names[i],
+            dy[i]
+        );
+    }
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(cs.c, &mut s), fmi2OK) };
+    let y_after = |delta: f64| -> Vec<f64> {
+        unsafe { assert_eq!(fmi2SetFMUstate(cs.c, s), fmi2OK) };
+        if delta > 0.0 {
+            assert_eq!(cs.step(t, delta), fmi2OK);
+        }
+        names.iter().map(|n| cs.get(n)).collect()
+    };
+    let delta = 1e-6;
+    let (y0, y1, y2) = (y_after(0.0), y_after(delta), y_after(2.0 * delta));
+    for i in 2..names.len() {
+        let fd = (-3.0 * y0[i] + 4.0 * y1[i] - y2[i]) / (2.0 * delta);
+        assert!(
+            (fd - dy[i]).abs() <= 1e-3 * dy[i].abs().max(1e-2),
+            "{}: {} vs finite difference {fd}",
+            names[i],
+            dy[i]
+        );
+    }
+}
