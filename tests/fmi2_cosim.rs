@@ -99,6 +99,43 @@ impl Cs {
         x
     }
 
+    /// fmi2GetRealOutputDerivatives of order 1 for `names`.
+    fn output_derivatives(&self, names: &[&str]) -> Vec<f64> {
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        let orders = vec![1; vrs.len()];
+        let mut dy = vec![0.0; vrs.len()];
+        let status = unsafe {
+            fmi2GetRealOutputDerivatives(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                dy.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, fmi2OK, "{}", self.last());
+        dy
+    }
+
+    /// The rates of `names` at the current point `t` by a second-order one-sided difference
+    /// of the run itself (steps of `delta` and `2 delta` from a saved state, put back after).
+    fn rates_by_difference(&self, t: f64, names: &[&str], delta: f64) -> Vec<f64> {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        unsafe { assert_eq!(fmi2GetFMUstate(self.c, &mut s), fmi2OK) };
+        let y_after = |h: f64| -> Vec<f64> {
+            unsafe { assert_eq!(fmi2SetFMUstate(self.c, s), fmi2OK) };
+            if h > 0.0 {
+                assert_eq!(self.step(t, h), fmi2OK);
+            }
+            names.iter().map(|n| self.get(n)).collect()
+        };
+        let (y0, y1, y2) = (y_after(0.0), y_after(delta), y_after(2.0 * delta));
+        unsafe { assert_eq!(fmi2SetFMUstate(self.c, s), fmi2OK) };
+        (0..names.len())
+            .map(|i| (-3.0 * y0[i] + 4.0 * y1[i] - y2[i]) / (2.0 * delta))
+            .collect()
+    }
+
     fn last(&self) -> String {
         self.log
             .borrow()
@@ -413,34 +450,10 @@ fn output_derivatives_match_finite_differences() {
         "x_G", "y_G", "Phi", "R_A", "R_A_dot", "E_kin", "theta", "omega_A",
     ];
     let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
-    let orders = vec![1; vrs.len()];
-    let mut dy = vec![0.0; vrs.len()];
-    unsafe {
-        assert_eq!(
-            fmi2GetRealOutputDerivatives(
-                cs.c,
-                vrs.as_ptr(),
-                vrs.len(),
-                orders.as_ptr(),
-                dy.as_mut_ptr()
-            ),
-            fmi2OK
-        );
-    }
-    let mut s: fmi2FMUstate = std::ptr::null_mut();
-    unsafe { assert_eq!(fmi2GetFMUstate(cs.c, &mut s), fmi2OK) };
-    let y_after = |delta: f64| -> Vec<f64> {
-        unsafe { assert_eq!(fmi2SetFMUstate(cs.c, s), fmi2OK) };
-        if delta > 0.0 {
-            assert_eq!(cs.step(1.0, delta), fmi2OK);
-        }
-        names.iter().map(|n| cs.get(n)).collect()
-    };
-    let delta = 1e-5;
-    let (y0, y1, y2) = (y_after(0.0), y_after(delta), y_after(2.0 * delta));
+    let mut dy = cs.output_derivatives(&names);
+    let fds = cs.rates_by_difference(1.0, &names, 1e-5);
     for (i, n) in names.iter().enumerate() {
-        // Second-order one-sided difference.
-        let fd = (-3.0 * y0[i] + 4.0 * y1[i] - y2[i]) / (2.0 * delta);
+        let fd = fds[i];
         let err = (fd - dy[i]).abs();
         assert!(
             err <= 1e-4 * dy[i].abs().max(1e-3),
@@ -780,20 +793,7 @@ fn output_derivatives_include_the_forcings_explicit_time_part() {
         assert_eq!(cs.step(k as f64 * 0.01, 0.01), fmi2OK, "{}", cs.last());
     }
     let names = ["F_A_applied", "F_B_applied", "N_A", "R_A_dot"];
-    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
-    let mut dy = vec![0.0; vrs.len()];
-    unsafe {
-        assert_eq!(
-            fmi2GetRealOutputDerivatives(
-                cs.c,
-                vrs.as_ptr(),
-                vrs.len(),
-                [1; 4].as_ptr(),
-                dy.as_mut_ptr()
-            ),
-            fmi2OK
-        );
-    }
+    let dy = cs.output_derivatives(&names);
     let rate = |d2: f64| d1 * w1 * (w1 * t + rho).cos() + d2 * w2 * (w2 * t + rho).cos();
     for (i, d2) in [(0, d2a), (1, d2b)] {
         let want = rate(d2);
@@ -804,19 +804,9 @@ fn output_derivatives_include_the_forcings_explicit_time_part() {
             dy[i]
         );
     }
-    let mut s: fmi2FMUstate = std::ptr::null_mut();
-    unsafe { assert_eq!(fmi2GetFMUstate(cs.c, &mut s), fmi2OK) };
-    let y_after = |delta: f64| -> Vec<f64> {
-        unsafe { assert_eq!(fmi2SetFMUstate(cs.c, s), fmi2OK) };
-        if delta > 0.0 {
-            assert_eq!(cs.step(t, delta), fmi2OK);
-        }
-        names.iter().map(|n| cs.get(n)).collect()
-    };
-    let delta = 1e-6;
-    let (y0, y1, y2) = (y_after(0.0), y_after(delta), y_after(2.0 * delta));
+    let fds = cs.rates_by_difference(t, &names, 1e-6);
     for i in 2..names.len() {
-        let fd = (-3.0 * y0[i] + 4.0 * y1[i] - y2[i]) / (2.0 * delta);
+        let fd = fds[i];
         assert!(
             (fd - dy[i]).abs() <= 1e-3 * dy[i].abs().max(1e-2),
             "{}: {} vs finite difference {fd}",

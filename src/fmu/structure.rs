@@ -15,6 +15,17 @@ pub fn deps_of(table: &DependencyTable, vr: u32) -> Option<&[(u32, bool)]> {
         .map(|(_, l)| l.as_slice())
 }
 
+/// The value references (table positions) of the variables whose access `keep` accepts.
+fn value_references<M: FmuModel>(keep: impl Fn(&Access<M>) -> bool) -> Vec<u32> {
+    M::info()
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| keep(&v.access))
+        .map(|(i, _)| i as u32)
+        .collect()
+}
+
 /// Dependencies of the derivatives and exact outputs on the states and inputs: the union of
 /// the nonzero partial derivatives over the model's structure samples, and of the model's
 /// declared dependencies ([`FmuModel::declared_dependencies`]).
@@ -27,18 +38,12 @@ pub fn dependencies<M: FmuModel>() -> Result<DependencyTable, ModelError> {
         .filter(|(_, v)| matches!(v.access, Access::State(_) | Access::Input(_)))
         .map(|(i, v)| (i as u32, v.access))
         .collect();
-    let unknowns: Vec<u32> = info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            matches!(
-                v.access,
-                Access::Derivative(_) | Access::Output { .. } | Access::Costly { .. }
-            )
-        })
-        .map(|(i, _)| i as u32)
-        .collect();
+    let unknowns = value_references::<M>(|a| {
+        matches!(
+            a,
+            Access::Derivative(_) | Access::Output { .. } | Access::Costly { .. }
+        )
+    });
     let mut nonzero = vec![vec![false; knowns.len()]; unknowns.len()];
     let mut unit = vec![vec![true; knowns.len()]; unknowns.len()];
     let disc = vec![0.0; info.nd];
@@ -128,30 +133,19 @@ pub fn dependencies<M: FmuModel>() -> Result<DependencyTable, ModelError> {
 pub fn initial_dependencies<M: FmuModel>() -> Result<DependencyTable, ModelError> {
     let info = M::info();
     let jacobian = dependencies::<M>()?;
-    let unknowns: Vec<u32> = info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            matches!(
-                v.access,
-                Access::Derivative(_)
-                    | Access::Output { .. }
-                    | Access::Costly { .. }
-                    | Access::Calculated(_)
-                    | Access::Discrete(_)
-                    | Access::InputsHeld
-            )
-        })
-        .map(|(i, _)| i as u32)
-        .collect();
-    let params: Vec<u32> = info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| matches!(v.access, Access::Param { .. } | Access::Integer { .. }))
-        .map(|(i, _)| i as u32)
-        .collect();
+    let unknowns = value_references::<M>(|a| {
+        matches!(
+            a,
+            Access::Derivative(_)
+                | Access::Output { .. }
+                | Access::Costly { .. }
+                | Access::Calculated(_)
+                | Access::Discrete(_)
+                | Access::InputsHeld
+        )
+    });
+    let params =
+        value_references::<M>(|a| matches!(a, Access::Param { .. } | Access::Integer { .. }));
     // The parameter sets and points to probe: the structure samples (two points each), or
     // the defaults where the model has none.
     let d = super::Defaults::<M>::new()?;
